@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because Debian's VTK 9.1 package needs MPI::MPI_C (design sketch, known traps).
+project(headscan VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEADSCAN_WERROR "Treat warnings as errors (CI sets this)" OFF)
+option(HEADSCAN_BUILD_TESTS "Build the test suite" ON)
+option(HEADSCAN_BUILD_BENCH "Build the benchmarks" ON)
+option(HEADSCAN_BUILD_GUI "Build headscan-studio and the widgets" ON)
+set(HEADSCAN_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real data (heads, depth frames, clouds) read by tests and benchmarks; never copied here")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+include(HeadscanDependencies)
+include(HeadscanTargets)
+
+add_subdirectory(engine)
+add_subdirectory(devices)
+if(HEADSCAN_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+if(HEADSCAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEADSCAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

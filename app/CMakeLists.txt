@@ -1,0 +1,8 @@
+# The command line; each verb is one file that registers itself.
+add_executable(headscan
+  cli/main.cpp
+  cli/console.cpp
+)
+target_include_directories(headscan PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(headscan PRIVATE headscan::engine headscan::devices CLI11::CLI11 nlohmann_json::nlohmann_json)
+headscan_set_warnings(headscan)

@@ -1,0 +1,36 @@
+#pragma once
+// Marching cubes over a regular scalar grid (Lorensen & Cline 1987), with the
+// case table built at start-up from one rule that resolves ambiguous faces the
+// same way in both cells that share them, so the surface is closed and
+// manifold wherever the grid is valid (no cracks between cells).
+
+#include <cstdint>
+
+#include "engine/core/mesh.h"
+#include "engine/core/progress.h"
+
+namespace headscan {
+
+/// A read-only view of a grid: value(x, y, z) = values[x + dims.x() * (y + dims.y() * z)],
+/// sample (x, y, z) sits at origin + voxel * (x, y, z).
+struct ScalarGridView {
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double voxel = 1.0;
+  const float* values = nullptr;
+  /// Optional: a cell is meshed only when all its 8 corners are valid (nonzero).
+  const std::uint8_t* valid = nullptr;
+};
+
+struct MarchingCubesParams {
+  float iso = 0.0f;
+  /// Inside is where value < iso (a signed distance, negative inside); the
+  /// triangles' normals point towards increasing value (outwards).
+  bool compute_normals = true;  // normals from the grid's gradient
+};
+
+/// Welded output: vertices on grid edges are shared between cells.
+TriangleMesh marchingCubes(const ScalarGridView& grid, const MarchingCubesParams& params = {},
+                           const Progress& progress = Progress());
+
+}  // namespace headscan

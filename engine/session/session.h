@@ -1,0 +1,188 @@
+#pragma once
+// A scanning session on disk (spec: docs/session-format.md). One directory:
+//
+//   manifest.json          format version, device, intrinsics, depth scale,
+//                          robot and sensor parameters, each stage's parameters
+//   frames.csv             index,timestamp_s,file   (one line per complete frame)
+//   depth/000000.png ...   16-bit PNG depth, units per `depth_units_per_metre`
+//   imu.csv                t,gx,gy,gz,ax,ay,az,mx,my,mz  (rad/s, m/s^2, uT)
+//   odometry.csv           t,left_ticks,right_ticks
+//   groundtruth/poses.txt  frame-indexed T_world_camera (optional)
+//   groundtruth/subject.ply, groundtruth/visible.ply (simulator, optional)
+//   estimated/poses.txt    written by `reconstruct` (optional)
+//   estimated/tracking.csv per-frame tracking status (optional)
+//
+// Writing is append-as-you-go and crash-safe: a frame's PNG is written to a
+// temporary name and renamed, and only then is its line appended to
+// frames.csv and flushed; the manifest is replaced atomically. A reader
+// opening a session whose writer was killed gets every complete frame and a
+// warning, never an error.
+//
+// `Session::open` also presents a TUM RGB-D sequence directory (depth.txt,
+// groundtruth.txt) as a session: depth at 5000 units per metre, ground truth
+// associated to each depth frame by nearest timestamp.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/camera.h"
+
+namespace headscan {
+
+inline constexpr int kSessionFormatVersion = 1;
+
+struct ImuSample {
+  double t = 0;                         // seconds, session clock
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // rad/s, camera frame
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // m/s^2 (specific force), camera frame
+  Eigen::Vector3d mag = Eigen::Vector3d::Zero();    // microtesla, camera frame
+};
+
+struct OdometrySample {
+  double t = 0;                 // seconds, session clock
+  std::int64_t left_ticks = 0;  // cumulative encoder counts
+  std::int64_t right_ticks = 0;
+};
+
+struct FrameRecord {
+  int index = 0;
+  double t = 0;      // seconds, session clock
+  std::string file;  // relative to the session directory
+};
+
+struct SessionManifest {
+  int format_version = kSessionFormatVersion;
+  std::string device = "unknown";  // e.g. "sim-kinect2", "kinect2", "tum-rgbd"
+  std::string serial;
+  CameraIntrinsics intrinsics;
+  double depth_units_per_metre = 1000.0;
+  double frame_rate_hz = 30.0;
+  double clock_offset_s = 0.0;  // depth clock minus IMU clock, as measured
+  nlohmann::json robot = nlohmann::json::object();   // wheel radius, track, rpm, ticks/rev ...
+  nlohmann::json sensor = nlohmann::json::object();  // IMU rates, noise parameters ...
+  nlohmann::json scene = nlohmann::json::object();   // simulator: scene and subject
+  nlohmann::json stages = nlohmann::json::object();  // "reconstruct": {...}, "select": {...}
+  bool complete = false;  // set when the writer closed normally
+
+  nlohmann::json toJson() const;
+  /// @throws InputError naming `source` and the field that is wrong.
+  static SessionManifest fromJson(const nlohmann::json& j, const std::string& source);
+};
+
+enum class TrackingState { Good, Lost, Recovered, Rejected };
+
+struct TrackingRecord {
+  int frame = 0;
+  TrackingState state = TrackingState::Good;
+  double icp_residual_m = 0;
+  double inlier_ratio = 0;
+  std::string reason;  // for lost or rejected frames
+};
+
+/// A session opened for reading (a directory we wrote, or a TUM sequence).
+class Session {
+ public:
+  /// @throws InputError when `dir` is not a session (no manifest, unreadable,
+  /// manifest of a newer format version, malformed fields). A half-written
+  /// last frame, a truncated CSV line or a missing frame file is a warning.
+  static Session open(const std::filesystem::path& dir);
+
+  const std::filesystem::path& directory() const { return dir_; }
+  const SessionManifest& manifest() const { return manifest_; }
+  bool isTum() const { return tum_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  int frameCount() const { return static_cast<int>(frames_.size()); }
+  const FrameRecord& frame(int i) const { return frames_.at(i); }
+  /// @throws InputError naming the frame's file when it cannot be decoded or
+  /// its size differs from the intrinsics.
+  DepthImage loadDepth(int i) const;
+
+  const std::vector<ImuSample>& imu() const { return imu_; }
+  const std::vector<OdometrySample>& odometry() const { return odometry_; }
+
+  bool hasGroundTruth() const { return !groundTruth_.empty(); }
+  /// Ground-truth T_world_camera for frame i (TUM: nearest-time association).
+  std::optional<Pose> groundTruthPose(int i) const;
+  std::optional<Pose> estimatedPose(int i) const;
+  const std::vector<TrackingRecord>& tracking() const { return tracking_; }
+
+  /// TUM only: frames listed in depth.txt whose PNG is not in the directory.
+  const std::vector<std::string>& missingListedFrames() const { return missingListed_; }
+
+  std::filesystem::path groundTruthSubjectMesh() const { return dir_ / "groundtruth" / "subject.ply"; }
+  std::filesystem::path groundTruthVisibleMesh() const { return dir_ / "groundtruth" / "visible.ply"; }
+
+ private:
+  std::filesystem::path dir_;
+  SessionManifest manifest_;
+  bool tum_ = false;
+  std::vector<FrameRecord> frames_;
+  std::vector<ImuSample> imu_;
+  std::vector<OdometrySample> odometry_;
+  std::map<int, Pose> groundTruth_;
+  std::map<int, Pose> estimated_;
+  std::vector<TrackingRecord> tracking_;
+  std::vector<std::string> warnings_;
+  std::vector<std::string> missingListed_;
+
+  friend class SessionReaderAccess;
+};
+
+/// Records a session as it goes. Every call that returns has made its data
+/// durable enough that a reader after a crash finds it (frames: PNG renamed
+/// into place, index line written and flushed; samples: flushed at least
+/// every `flush_interval_s` and on `flush()`/`close()`).
+class SessionWriter {
+ public:
+  /// Creates `dir` (it must not exist, or be empty) and writes the manifest.
+  /// @throws InputError when the directory cannot be created or is not empty.
+  SessionWriter(const std::filesystem::path& dir, SessionManifest manifest);
+  ~SessionWriter();  // closes if still open (does not throw)
+  SessionWriter(const SessionWriter&) = delete;
+  SessionWriter& operator=(const SessionWriter&) = delete;
+
+  /// Writes the frame; returns its index. The frame is acknowledged (will be
+  /// found by a reader after a crash) once this returns.
+  int addFrame(double t, const DepthImage& depth);
+  void addImu(const ImuSample& sample);
+  void addOdometry(const OdometrySample& sample);
+  void addGroundTruthPose(int frame, const Pose& T_world_camera);
+
+  /// Replaces the manifest atomically (e.g. to add stage parameters).
+  void updateManifest(const SessionManifest& manifest);
+  const SessionManifest& manifest() const;
+  /// Forces buffered samples to disk (fsync).
+  void flush();
+  /// Marks the session complete and closes the files.
+  void close();
+
+  const std::filesystem::path& directory() const;
+  int frameCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes `estimated/poses.txt` (one pose per frame index) into a session.
+void writeEstimatedPoses(const std::filesystem::path& sessionDir, const std::map<int, Pose>& poses);
+/// Writes `estimated/tracking.csv`.
+void writeTrackingRecords(const std::filesystem::path& sessionDir,
+                          const std::vector<TrackingRecord>& records);
+/// Stores a stage's parameters (and results summary) under manifest.stages[stage].
+void writeStageRecord(const std::filesystem::path& sessionDir, const std::string& stage,
+                      const nlohmann::json& record);
+
+/// Writes `text` to `file` atomically: temporary file in the same folder,
+/// fsync, rename. @throws InputError when it cannot.
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
+
+std::string toString(TrackingState state);
+
+}  // namespace headscan

@@ -1,0 +1,1 @@
+# Qt/VTK views and panels (headscan studio); filled by the studio issue.
