@@ -1,0 +1,2 @@
+headscan_test(
+    test_engine_meshing SOURCES marching_cubes_test.cpp DEPS headscan::engine_meshing TBB::tbb)
