@@ -29,7 +29,21 @@ struct MarchingCubesParams {
   bool compute_normals = true;  // normals from the grid's gradient
 };
 
-/// Welded output: vertices on grid edges are shared between cells.
+/// Extracts the iso-surface of `grid` as a welded triangle mesh: one vertex
+/// per grid edge the surface crosses, shared by the cells round that edge,
+/// plus, rarely, one inside a cell whose surface loop runs round an ambiguous
+/// face (see marching_cubes_table.cpp). Crossings stay 1% of a voxel away
+/// from the samples, so no face has zero area. The surface is closed and
+/// manifold wherever it does not meet the grid's border or an unusable cell
+/// (a cell is meshed only when its 8 samples are finite and, with a mask,
+/// valid); unreferenced vertices are dropped. Parallel over z slabs (TBB);
+/// the output does not depend on the thread count.
+/// Normals, when asked for, are the normalised central-difference gradient.
+/// Follows Lorensen & Cline (1987), with the asymptotic decider of Nielson &
+/// Hamann (1991) on the faces.
+/// @throws InputError for dims < 2 on an axis, no values, a voxel that is not
+///         positive and finite, a non-finite origin or iso value.
+/// @throws Cancelled when `progress` is cancelled.
 TriangleMesh marchingCubes(const ScalarGridView& grid, const MarchingCubesParams& params = {},
                            const Progress& progress = Progress());
 

@@ -8,15 +8,17 @@
 // on the face's four values (the asymptotic decider of Nielson & Hamann 1991,
 // evaluated by the mesher), so both cells that share a face make the same
 // segments and the surface has no cracks. Each crossing lies on two faces, so
-// the segments chain into closed loops over the cube's surface; each loop is
-// triangulated as a fan. Segments are directed so that, seen from outside the
-// cube, the outside corners lie on their left: the fan's triangles then face
-// towards increasing value.
+// the segments chain into closed loops over the cube's surface, and each loop
+// is triangulated. Segments are directed so that, seen from outside the cube,
+// the outside corners lie on their left: the triangles then face towards
+// increasing value.
 //
-// A fan diagonal between two crossings of one ambiguous face would lie in that
+// A diagonal between two crossings of one ambiguous face would lie in that
 // face and could be shared with the neighbouring cell (an edge with four
-// triangles), so the apex is chosen among those whose diagonals never join two
-// crossings of a common face, and among those by the best worst triangle.
+// triangles), so each loop gets the triangulation with the best worst
+// triangle among those with no such diagonal (dynamic programming over
+// sub-polygons). A loop that runs round an ambiguous face has none; it is
+// fanned round a vertex of the cell's own, so the mesh stays manifold.
 
 #include "engine/meshing/marching_cubes_table.h"
 
