@@ -45,9 +45,9 @@ PointCloud readPointCloud(const std::filesystem::path& file, MeshReadReport* rep
 bool isPointCloudFile(const std::filesystem::path& file);
 
 struct MeshWriteOptions {
-  double scale = 1.0;    // positions are multiplied by this on output
-  bool binary = true;    // PLY and STL: binary (default) or ASCII
-  std::string comment;   // a header comment where the format has one
+  double scale = 1.0;   // positions are multiplied by this on output
+  bool binary = true;   // PLY and STL: binary (default) or ASCII
+  std::string comment;  // a header comment where the format has one
 };
 
 /// Writes by extension: .ply, .stl, .obj, .off.

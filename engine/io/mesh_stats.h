@@ -9,11 +9,11 @@ struct MeshStats {
   std::size_t vertices = 0;
   std::size_t faces = 0;
   AxisBox bounds;
-  double area = 0.0;             // in the mesh's units squared
-  double volume = 0.0;           // signed (divergence theorem); meaningful when watertight
-  std::size_t components = 0;    // connected by shared vertices, over faces
-  std::size_t boundary_edges = 0;      // edges with one face
-  std::size_t non_manifold_edges = 0;  // edges with three or more faces
+  double area = 0.0;                      // in the mesh's units squared
+  double volume = 0.0;                    // signed (divergence theorem); meaningful when watertight
+  std::size_t components = 0;             // connected by shared vertices, over faces
+  std::size_t boundary_edges = 0;         // edges with one face
+  std::size_t non_manifold_edges = 0;     // edges with three or more faces
   std::size_t non_manifold_vertices = 0;  // vertices whose faces form more than one fan
   std::size_t degenerate_faces = 0;       // zero area or repeated index
   std::size_t inconsistent_orientation_edges = 0;  // both faces use the edge in the same direction

@@ -1,0 +1,4 @@
+headscan_test(test_engine_io
+  SOURCES
+    heads_test.cpp
+  DEPS headscan::engine_io)
