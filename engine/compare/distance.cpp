@@ -1,0 +1,371 @@
+#include "engine/compare/distance.h"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "engine/compare/closest_point.h"
+#include "engine/core/error.h"
+
+namespace headscan::compare {
+
+namespace {
+// A literal source name would be ambiguous between InputError's string and path constructors.
+InputError inputError(const std::string& source, const std::string& reason) {
+  return InputError(source, reason);
+}
+}  // namespace
+
+namespace {
+
+using detail::Feature;
+
+std::uint64_t edgeKey(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+
+}  // namespace
+
+struct TriangleIndex::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<Vec3d> vertices;       // double copies: the distance is computed in double
+  std::vector<Vec3i> faces;          // the non-degenerate faces, in BVH primitive order
+  std::vector<int> original_face;    // BVH primitive -> face index of the input mesh
+  std::vector<Vec3d> face_normals;   // unit
+  std::vector<Vec3d> vertex_pseudo;  // angle-weighted vertex normals
+  std::vector<Vec3d>
+      edge_pseudo;  // per primitive, 3 edges (01, 12, 20): sum of adjacent face normals
+  std::size_t degenerate = 0;
+  bool closed = false;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+struct QueryState {
+  const TriangleIndex::Impl* index;
+  Vec3d p;
+  double best_d2;
+  int best_prim;
+  Feature best_feature;
+  Vec3d best_point;
+};
+
+// Embree calls this for every primitive whose bounds reach the query sphere;
+// shrinking the radius prunes the rest of the BVH.
+bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<QueryState*>(args->userPtr);
+  const TriangleIndex::Impl& index = *state->index;
+  const Vec3i& f = index.faces[args->primID];
+  const detail::TrianglePoint tp = detail::closestOnTriangle(
+      state->p, index.vertices[f[0]], index.vertices[f[1]], index.vertices[f[2]]);
+  const double d2 = (tp.point - state->p).squaredNorm();
+  if (d2 < state->best_d2) {
+    state->best_d2 = d2;
+    state->best_prim = static_cast<int>(args->primID);
+    state->best_feature = tp.feature;
+    state->best_point = tp.point;
+    // Rounded up so that float rounding never prunes a primitive at the same distance.
+    args->query->radius = static_cast<float>(std::sqrt(d2) * (1.0 + 1e-6)) + 1e-30f;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.degenerate = validateMesh(mesh, name);
+  m.vertices.resize(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    m.vertices[i] = mesh.vertices[i].cast<double>();
+
+  m.faces.reserve(mesh.faces.size() - m.degenerate);
+  m.original_face.reserve(mesh.faces.size() - m.degenerate);
+  m.vertex_pseudo.assign(m.vertices.size(), Vec3d::Zero());
+  std::unordered_map<std::uint64_t, std::pair<Vec3d, int>> edges;
+  edges.reserve(mesh.faces.size() * 2);
+  for (std::size_t fi = 0; fi < mesh.faces.size(); ++fi) {
+    const Vec3i& f = mesh.faces[fi];
+    const Vec3d& a = m.vertices[f[0]];
+    const Vec3d& b = m.vertices[f[1]];
+    const Vec3d& c = m.vertices[f[2]];
+    const Vec3d cross = (b - a).cross(c - a);
+    if (cross.squaredNorm() == 0.0) continue;
+    const Vec3d n = cross.normalized();
+    m.faces.push_back(f);
+    m.original_face.push_back(static_cast<int>(fi));
+    m.face_normals.push_back(n);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3d& v = m.vertices[f[k]];
+      const Vec3d e1 = (m.vertices[f[(k + 1) % 3]] - v).normalized();
+      const Vec3d e2 = (m.vertices[f[(k + 2) % 3]] - v).normalized();
+      const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
+      m.vertex_pseudo[f[k]] += angle * n;
+      auto& edge = edges[edgeKey(f[k], f[(k + 1) % 3])];
+      edge.first += n;
+      edge.second += 1;
+    }
+  }
+  m.closed = !edges.empty();
+  for (const auto& [key, value] : edges) {
+    if (value.second != 2) {
+      m.closed = false;
+      break;
+    }
+  }
+  m.edge_pseudo.resize(m.faces.size() * 3);
+  for (std::size_t p = 0; p < m.faces.size(); ++p) {
+    const Vec3i& f = m.faces[p];
+    for (int k = 0; k < 3; ++k)
+      m.edge_pseudo[3 * p + k] = edges[edgeKey(f[k], f[(k + 1) % 3])].first;
+  }
+
+  m.device = rtcNewDevice(nullptr);
+  if (!m.device)
+    throw std::runtime_error("Embree: cannot create a device (error " +
+                             std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
+  m.scene = rtcNewScene(m.device);
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                         RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                         mesh.vertices.size()));
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    vb[3 * i + 0] = mesh.vertices[i].x();
+    vb[3 * i + 1] = mesh.vertices[i].y();
+    vb[3 * i + 2] = mesh.vertices[i].z();
+  }
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.faces.size()));
+  for (std::size_t p = 0; p < m.faces.size(); ++p) {
+    for (int k = 0; k < 3; ++k)
+      ib[3 * p + k] = static_cast<unsigned>(m.faces[p][k]);
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(m.scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(m.scene);
+  const RTCError error = rtcGetDeviceError(m.device);
+  if (error != RTC_ERROR_NONE)
+    throw std::runtime_error("Embree: building the BVH of " + name + " failed (error " +
+                             std::to_string(static_cast<int>(error)) + ")");
+}
+
+TriangleIndex::~TriangleIndex() = default;
+
+std::size_t TriangleIndex::degenerateFaces() const {
+  return impl_->degenerate;
+}
+bool TriangleIndex::closed() const {
+  return impl_->closed;
+}
+
+TriangleIndex::Hit TriangleIndex::closest(const Vec3d& p, double max_distance) const {
+  const Impl& m = *impl_;
+  QueryState state{&m,           p, std::numeric_limits<double>::infinity(), -1, Feature::Face,
+                   Vec3d::Zero()};
+  if (std::isfinite(max_distance)) state.best_d2 = max_distance * max_distance;
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x());
+  query.y = static_cast<float>(p.y());
+  query.z = static_cast<float>(p.z());
+  query.time = 0.0f;
+  query.radius = std::isfinite(max_distance) ? static_cast<float>(max_distance * (1.0 + 1e-6))
+                                             : std::numeric_limits<float>::infinity();
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(m.scene, &query, &context, closestPointCallback, &state);
+
+  Hit hit;
+  if (state.best_prim < 0) return hit;
+  const auto prim = static_cast<std::size_t>(state.best_prim);
+  hit.point = state.best_point;
+  hit.distance = std::sqrt(state.best_d2);
+  hit.face = m.original_face[prim];
+  hit.normal = m.face_normals[prim];
+  const Vec3i& f = m.faces[prim];
+  Vec3d pseudo;
+  switch (state.best_feature) {
+    case Feature::V0:
+      pseudo = m.vertex_pseudo[f[0]];
+      break;
+    case Feature::V1:
+      pseudo = m.vertex_pseudo[f[1]];
+      break;
+    case Feature::V2:
+      pseudo = m.vertex_pseudo[f[2]];
+      break;
+    case Feature::E01:
+      pseudo = m.edge_pseudo[3 * prim + 0];
+      break;
+    case Feature::E12:
+      pseudo = m.edge_pseudo[3 * prim + 1];
+      break;
+    case Feature::E20:
+      pseudo = m.edge_pseudo[3 * prim + 2];
+      break;
+    case Feature::Face:
+    default:
+      pseudo = hit.normal;
+      break;
+  }
+  hit.side = (p - hit.point).dot(pseudo) < 0.0 ? -1 : 1;
+  return hit;
+}
+
+DistanceStats summarize(const std::vector<float>& distances) {
+  DistanceStats s;
+  double sum = 0.0, sum2 = 0.0;
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (float d : distances) {
+    if (!std::isfinite(d)) {
+      ++s.ignored;
+      continue;
+    }
+    ++s.samples;
+    sum += d;
+    sum2 += static_cast<double>(d) * d;
+    lo = std::min(lo, static_cast<double>(d));
+    hi = std::max(hi, static_cast<double>(d));
+  }
+  if (s.samples > 0) {
+    const auto n = static_cast<double>(s.samples);
+    s.min = lo;
+    s.max = hi;
+    s.mean = sum / n;
+    s.rms = std::sqrt(sum2 / n);
+  }
+  return s;
+}
+
+namespace {
+
+Histogram histogramOf(const std::vector<float>& distances, double max, int bins) {
+  Histogram h;
+  h.lower = 0.0;
+  h.counts.assign(static_cast<std::size_t>(bins), 0);
+  h.bin_width = max > 0.0 ? max / bins : 1.0 / bins;
+  for (float d : distances) {
+    if (!std::isfinite(d)) continue;
+    auto bin = static_cast<std::size_t>(std::max(0.0, static_cast<double>(d)) / h.bin_width);
+    h.counts[std::min(bin, h.counts.size() - 1)]++;
+  }
+  return h;
+}
+
+// Distances (signed by `side` when `signs` is given) of every point, in parallel.
+void queryAll(const std::vector<Vec3d>& points, const TriangleIndex& target, double max_distance,
+              std::vector<float>& distances, std::vector<signed char>* signs,
+              const Progress& progress, const char* stage) {
+  distances.assign(points.size(), std::numeric_limits<float>::quiet_NaN());
+  if (signs) signs->assign(points.size(), 1);
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> done{0};
+  const std::size_t grain = 2048;
+  progress.report(0.0, stage);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), grain),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      if (stop.load(std::memory_order_relaxed)) return;
+                      if (progress.cancelled()) {
+                        stop = true;
+                        return;
+                      }
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        const TriangleIndex::Hit hit = target.closest(points[i], max_distance);
+                        if (hit.face < 0) continue;
+                        distances[i] = static_cast<float>(hit.distance);
+                        if (signs) (*signs)[i] = static_cast<signed char>(hit.side);
+                      }
+                      const std::size_t total = done.fetch_add(range.size()) + range.size();
+                      progress.report(
+                          static_cast<double>(total) / static_cast<double>(points.size()), stage);
+                    });
+  if (stop) throw Cancelled();
+}
+
+}  // namespace
+
+DirectionalDistances sampleDistances(const std::vector<Vec3d>& samples, const TriangleIndex& target,
+                                     double max_distance, int histogram_bins,
+                                     const Progress& progress) {
+  DirectionalDistances out;
+  queryAll(samples, target, max_distance, out.distances, nullptr, progress, "distance");
+  out.stats = summarize(out.distances);
+  out.histogram = histogramOf(out.distances, out.stats.max, std::max(1, histogram_bins));
+  return out;
+}
+
+ComparisonResult compareMeshes(const TriangleMesh& a, const TriangleMesh& b,
+                               const DistanceParams& params, const Progress& progress) {
+  if (params.histogram_bins < 1)
+    throw inputError("histogram_bins",
+                     "must be at least 1 (got " + std::to_string(params.histogram_bins) + ")");
+  if (!(params.max_distance > 0.0))
+    throw inputError("max_distance",
+                     "must be positive (got " + std::to_string(params.max_distance) + ")");
+  ComparisonResult result;
+  // Validate both before the expensive work so a bad B is reported at once.
+  const std::size_t degenerate_a = validateMesh(a, "A");
+  const std::size_t degenerate_b = validateMesh(b, "B");
+  if (degenerate_a > 0)
+    result.warnings.push_back("A: " + std::to_string(degenerate_a) + " zero-area faces ignored");
+  if (degenerate_b > 0)
+    result.warnings.push_back("B: " + std::to_string(degenerate_b) + " zero-area faces ignored");
+  result.bbox_diagonal_a = a.bounds().diagonal();
+  result.bbox_diagonal_b = b.bounds().diagonal();
+
+  const double share = params.both_directions ? 0.5 : 1.0;
+  {
+    const Progress step = progress.sub(0.0, share);
+    TriangleIndex index_b(b, "B");
+    const SurfaceSamples samples = sampleSurface(a, params.sampling, step.sub(0.0, 0.1));
+    result.a_to_b =
+        sampleDistances(samples.points, index_b, params.max_distance, params.histogram_bins,
+                        step.sub(0.1, params.per_vertex ? 0.8 : 1.0));
+    if (params.per_vertex) {
+      std::vector<Vec3d> vertices(a.vertices.size());
+      for (std::size_t i = 0; i < a.vertices.size(); ++i)
+        vertices[i] = a.vertices[i].cast<double>();
+      const bool want_sign = params.signed_distance && index_b.closed();
+      if (params.signed_distance && !want_sign)
+        result.warnings.push_back(
+            "B is not closed (some edge is not shared by exactly two faces): "
+            "per-vertex distances are unsigned");
+      std::vector<signed char> signs;
+      queryAll(vertices, index_b, params.max_distance, result.vertex_distance_a,
+               want_sign ? &signs : nullptr, step.sub(0.8, 1.0), "per-vertex distance");
+      if (want_sign) {
+        for (std::size_t i = 0; i < signs.size(); ++i)
+          result.vertex_distance_a[i] *= signs[i];
+        result.is_signed = true;
+      }
+    }
+  }
+  if (params.both_directions) {
+    const Progress step = progress.sub(share, 1.0);
+    TriangleIndex index_a(a, "A");
+    const SurfaceSamples samples = sampleSurface(b, params.sampling, step.sub(0.0, 0.1));
+    result.b_to_a = sampleDistances(samples.points, index_a, params.max_distance,
+                                    params.histogram_bins, step.sub(0.1, 1.0));
+  }
+  result.hausdorff = std::max(result.a_to_b.stats.max, result.b_to_a.stats.max);
+  return result;
+}
+
+}  // namespace headscan::compare
