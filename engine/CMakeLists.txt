@@ -1,6 +1,6 @@
 # The engine: one static library per stage (explicit source lists in each
 # folder), gathered into headscan::engine. Never Qt GUI, never VTK.
-set(HEADSCAN_ENGINE_STAGE_DIRS core io session meshing subject compare fusion selection print)
+set(HEADSCAN_ENGINE_STAGE_DIRS core io session meshing subject compare fusion selection print robot)
 foreach(stage ${HEADSCAN_ENGINE_STAGE_DIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})

@@ -11,7 +11,7 @@ add_dependencies(headscan_test_support headscan)
 
 # One folder per layer, one test file per algorithm; each folder lists its files.
 foreach(dir engine/core engine/io engine/session engine/meshing engine/subject engine/compare
-            engine/fusion engine/selection engine/print devices app widgets)
+            engine/fusion engine/selection engine/print engine/robot devices app widgets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

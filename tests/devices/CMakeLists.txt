@@ -1,0 +1,3 @@
+headscan_test(test_devices_sim
+  SOURCES depth_renderer_test.cpp robot_sim_test.cpp imu_sim_test.cpp
+  DEPS headscan::devices_sim)
