@@ -1,0 +1,25 @@
+# Reconstruction: KinectFusion with IMU and odometry pose fusion.
+# The session and meshing stages are built by others in parallel; until their
+# libraries exist, the parts that need them are left out (never a broken build).
+set(fusion_sources
+  fusion_params.cpp
+  depth_pyramid.cpp
+  icp.cpp
+  pose_blend.cpp
+  tsdf_volume.cpp
+  kinect_fusion.cpp
+)
+set(fusion_deps headscan::engine_core nlohmann_json::nlohmann_json)
+set(fusion_private_deps TBB::tbb)
+if(TARGET headscan::engine_session AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hardware_pose.cpp)
+  list(APPEND fusion_sources hardware_pose.cpp)
+  list(APPEND fusion_deps headscan::engine_session)
+endif()
+if(TARGET headscan::engine_meshing)
+  list(APPEND fusion_sources tsdf_mesh.cpp)
+  list(APPEND fusion_private_deps headscan::engine_meshing)
+endif()
+headscan_engine_stage(fusion
+  SOURCES ${fusion_sources}
+  DEPS ${fusion_deps}
+  PRIVATE_DEPS ${fusion_private_deps})

@@ -1,0 +1,162 @@
+#include "engine/fusion/depth_pyramid.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace headscan::fusion {
+
+int depthToMetres(const DepthImage& raw, DepthMap& out) {
+  out.resize(raw.width(), raw.height());
+  const float scale = static_cast<float>(1.0 / raw.units_per_metre);
+  const float lo = static_cast<float>(raw.intrinsics.min_depth_m);
+  const float hi = static_cast<float>(raw.intrinsics.max_depth_m);
+  int valid = 0;
+  const std::size_t count = std::min(raw.data.size(), out.data.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const float d = raw.data[i] * scale;
+    const bool ok = d >= lo && d <= hi && raw.data[i] != 0;
+    out.data[i] = ok ? d : 0.0f;
+    valid += ok;
+  }
+  return valid;
+}
+
+void bilateralFilter(const DepthMap& in, const FilterParams& params, DepthMap& out) {
+  out.resize(in.width, in.height);
+  const int r = params.radius_px;
+  const int W = in.width, H = in.height;
+  // Spatial weights once; range weights from a table in 0.1-sigma steps (no
+  // exp per neighbour: 25 exps a pixel cost more than the whole filter).
+  const int side = 2 * r + 1;
+  std::array<float, 17 * 17> spatial{};
+  const float ss = static_cast<float>(params.sigma_space_px);
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      spatial[(dy + r) * side + dx + r] = std::exp(-(dx * dx + dy * dy) / (2 * ss * ss));
+  constexpr int kTable = 31;  // 0 .. 3 sigma
+  std::array<float, kTable + 1> range{};
+  for (int i = 0; i <= kTable; ++i) {
+    const float x = i / 10.0f;
+    range[i] = i == kTable ? 0.0f : std::exp(-0.5f * x * x);
+  }
+  const float to_index = 10.0f / static_cast<float>(params.sigma_depth_m);
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      float* orow = out.row(v);
+      const float* irow = in.row(v);
+      for (int u = 0; u < W; ++u) {
+        const float d0 = irow[u];
+        if (!(d0 > 0)) {
+          orow[u] = 0;
+          continue;
+        }
+        float sw = 0, sd = 0;
+        const int y0 = std::max(0, v - r), y1 = std::min(H - 1, v + r);
+        const int x0 = std::max(0, u - r), x1 = std::min(W - 1, u + r);
+        for (int y = y0; y <= y1; ++y) {
+          const float* nrow = in.row(y);
+          const float* srow = spatial.data() + (y - v + r) * side + r - u;
+          for (int x = x0; x <= x1; ++x) {
+            const float d = nrow[x];
+            const int idx = std::min(kTable, static_cast<int>(std::fabs(d - d0) * to_index));
+            const float w = d > 0 ? srow[x] * range[idx] : 0.0f;
+            sw += w;
+            sd += w * d;
+          }
+        }
+        orow[u] = sd / sw;
+      }
+    }
+  });
+}
+
+void halveDepth(const DepthMap& in, float sigma_depth_m, DepthMap& out) {
+  out.resize(in.width / 2, in.height / 2);
+  const float max_diff = 3 * sigma_depth_m;
+  tbb::parallel_for(tbb::blocked_range<int>(0, out.height),
+                    [&](const tbb::blocked_range<int>& rows) {
+                      for (int v = rows.begin(); v < rows.end(); ++v) {
+                        for (int u = 0; u < out.width; ++u) {
+                          const float c[4] = {in(2 * u, 2 * v), in(2 * u + 1, 2 * v),
+                                              in(2 * u, 2 * v + 1), in(2 * u + 1, 2 * v + 1)};
+                          float ref = 0;
+                          for (float d : c)
+                            if (d > 0) {
+                              ref = d;
+                              break;
+                            }
+                          float sum = 0;
+                          int cnt = 0;
+                          for (float d : c)
+                            if (d > 0 && std::fabs(d - ref) <= max_diff) {
+                              sum += d;
+                              ++cnt;
+                            }
+                          out(u, v) = cnt ? sum / cnt : 0.0f;
+                        }
+                      }
+                    });
+}
+
+void computeVertexMap(const DepthMap& depth, const PinholeF& K, PointMap& vertices) {
+  vertices.resize(depth.width, depth.height);
+  const float ifx = 1.0f / K.fx, ify = 1.0f / K.fy;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, depth.height), [&](const tbb::blocked_range<int>& rows) {
+        for (int v = rows.begin(); v < rows.end(); ++v) {
+          const float* drow = depth.row(v);
+          Eigen::Vector3f* vrow = vertices.row(v);
+          for (int u = 0; u < depth.width; ++u) {
+            const float d = drow[u];
+            vrow[u] = d > 0 ? Eigen::Vector3f((u - K.cx) * ifx * d, (v - K.cy) * ify * d, d)
+                            : invalidPoint();
+          }
+        }
+      });
+}
+
+void computeNormalMap(const PointMap& V, float max_jump_m, PointMap& normals) {
+  normals.resize(V.width, V.height);
+  tbb::parallel_for(tbb::blocked_range<int>(0, V.height), [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      Eigen::Vector3f* nrow = normals.row(v);
+      for (int u = 0; u < V.width; ++u) {
+        nrow[u] = invalidPoint();
+        if (u < 1 || v < 1 || u + 1 >= V.width || v + 1 >= V.height) continue;
+        const Eigen::Vector3f& p = V(u, v);
+        const Eigen::Vector3f& px = V(u + 1, v);
+        const Eigen::Vector3f& mx = V(u - 1, v);
+        const Eigen::Vector3f& py = V(u, v + 1);
+        const Eigen::Vector3f& my = V(u, v - 1);
+        if (!isValid(p) || !isValid(px) || !isValid(py) || !isValid(mx) || !isValid(my)) continue;
+        if (std::fabs(px.z() - p.z()) > max_jump_m || std::fabs(py.z() - p.z()) > max_jump_m ||
+            std::fabs(mx.z() - p.z()) > max_jump_m || std::fabs(my.z() - p.z()) > max_jump_m)
+          continue;
+        Eigen::Vector3f n = (px - mx).cross(py - my);
+        const float len = n.norm();
+        if (len < 1e-12f) continue;
+        n /= len;
+        if (n.dot(p) > 0) n = -n;
+        nrow[u] = n;
+      }
+    }
+  });
+}
+
+void DepthPyramid::build(const CameraIntrinsics& intrinsics, int level_count, float sigma_depth_m) {
+  levels = std::clamp(level_count, 1, kMaxLevels);
+  for (int l = 0; l < levels; ++l) {
+    camera[l] = PinholeF::from(intrinsics.downsampled(l));
+    if (l > 0) halveDepth(depth[l - 1], sigma_depth_m, depth[l]);
+    computeVertexMap(depth[l], camera[l], vertices[l]);
+    // A depth edge: a step of more than 4 cm between neighbours (doubling per level).
+    computeNormalMap(vertices[l], 0.04f * static_cast<float>(1 << l), normals[l]);
+  }
+}
+
+}  // namespace headscan::fusion

@@ -1,0 +1,94 @@
+#pragma once
+// Parameters of the reconstruction (KinectFusion with hardware pose fusion).
+// Every field has its default and unit; the whole struct round-trips through
+// the session's JSON (manifest.stages["reconstruct"]) so that a result can be
+// reproduced from its session.
+
+#include <Eigen/Core>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace headscan::fusion {
+
+/// Where the TSDF volume sits and how fine it is.
+struct VolumeParams {
+  int resolution = 256;         // voxels per side (a multiple of the brick size, 8)
+  double voxel_size_m = 0.002;  // 256 x 2 mm = 0.512 m, a head and shoulders
+  /// World position of the centre of voxel (0, 0, 0); NaN = place from the first frame.
+  Eigen::Vector3d origin_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Truncation distance mu of the TSDF; KinectFusion uses a few voxels.
+  double truncation_m = 0.008;
+  /// W_alpha: the weight is capped here, so the running average becomes a
+  /// moving average over about this many frames (Newcombe et al. 2011, eq. 11-13).
+  int max_weight = 64;
+
+  double sideLength() const { return resolution * voxel_size_m; }
+};
+
+/// Bilateral filter of the depth image (Tomasi & Manduchi 1998, as KinectFusion).
+struct FilterParams {
+  int radius_px = 2;            // window (2r+1)^2
+  double sigma_space_px = 2.0;  // spatial Gaussian
+  double sigma_depth_m = 0.02;  // range Gaussian; larger steps are edges and kept apart
+};
+
+/// Projective point-to-plane ICP, frame to model (Newcombe et al. 2011, sec. 3.5).
+struct IcpParams {
+  int levels = 3;
+  /// Iterations per pyramid level, finest first.
+  int iterations[3] = {4, 5, 8};
+  double max_distance_m = 0.03;      // correspondences farther apart are rejected
+  double max_normal_angle_deg = 30;  // and those whose normals disagree more
+  /// Stop a level when the update is smaller than this (metres / radians).
+  double convergence_translation_m = 1e-5;
+  double convergence_rotation_rad = 1e-5;
+  /// Pixel stride of the input points used at the finest level (1 = all).
+  int finest_stride = 2;
+};
+
+/// When is a frame's tracking considered lost.
+struct TrackingLossParams {
+  double min_inlier_ratio = 0.35;     // of the frame's points that land on the model (finest level)
+  double max_rms_residual_m = 0.006;  // point-to-plane RMS of the inliers
+  double max_translation_jump_m = 0.05;  // ICP against the prior (hardware or previous)
+  double max_rotation_jump_deg = 8.0;
+  /// A frame is rejected (not tracked, not integrated) when fewer of its
+  /// pixels than this fraction have a depth inside the camera's range.
+  double min_valid_fraction = 0.02;
+};
+
+enum class BlendMode {
+  /// The paper: final = blend(ICP pose, hardware pose) in the world frame.
+  Absolute,
+  /// Blend the frame-to-frame motions instead, so slow hardware drift does
+  /// not pull the estimate away from the model.
+  Relative,
+};
+
+/// How the hardware (IMU and odometry) pose is used.
+struct PoseFusionParams {
+  bool use_hardware = true;
+  double icp_weight = 0.8;  // the paper: 0.8 ICP, 0.2 hardware
+  double hardware_weight = 0.2;
+  BlendMode mode = BlendMode::Absolute;
+};
+
+struct FusionParams {
+  VolumeParams volume;
+  FilterParams filter;
+  IcpParams icp;
+  TrackingLossParams loss;
+  PoseFusionParams pose;
+
+  nlohmann::json toJson() const;
+  /// Reads the fields present in `j` over the defaults.
+  /// @throws InputError naming `source` and the field when a value is out of range.
+  static FusionParams fromJson(const nlohmann::json& j, const std::string& source);
+  /// Empty when usable, otherwise what is wrong.
+  std::string validate() const;
+};
+
+std::string toString(BlendMode mode);
+
+}  // namespace headscan::fusion

@@ -1,0 +1,163 @@
+#include "engine/fusion/icp.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace headscan::fusion {
+namespace {
+
+// Upper triangle of J^T J (21), J^T r (6), sum r^2, count.
+struct Normals {
+  double ata[21] = {};
+  double atb[6] = {};
+  double err = 0;
+  int count = 0;
+  int valid = 0;  // points that found a model point (before rejection)
+
+  void add(const Normals& o) {
+    for (int i = 0; i < 21; ++i)
+      ata[i] += o.ata[i];
+    for (int i = 0; i < 6; ++i)
+      atb[i] += o.atb[i];
+    err += o.err;
+    count += o.count;
+    valid += o.valid;
+  }
+};
+
+Normals accumulate(const PointMap& V, const PointMap& N, int stride, const ModelView& model,
+                   const Pose& T, float max_dist, float min_cos) {
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  const Pose Tm_inv = model.pose.inverse();
+  const Eigen::Matrix3f Rm = Tm_inv.linear().cast<float>();
+  const Eigen::Vector3f tm = Tm_inv.translation().cast<float>();
+  const PinholeF& K = model.camera;
+  const PointMap& MV = *model.vertices;
+  const PointMap& MN = *model.normals;
+  const float max_d2 = max_dist * max_dist;
+  const int rows = (V.height + stride - 1) / stride;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, rows), Normals{},
+      [&](const tbb::blocked_range<int>& r, Normals acc) {
+        // Float accumulation within a row, double across rows: exact enough
+        // and twice as fast as double everywhere.
+        for (int rv = r.begin(); rv < r.end(); ++rv) {
+          const int v = rv * stride;
+          float a[21] = {}, b[6] = {}, e = 0;
+          int cnt = 0, valid = 0;
+          const Eigen::Vector3f* vrow = V.row(v);
+          const Eigen::Vector3f* nrow = N.row(v);
+          for (int u = 0; u < V.width; u += stride) {
+            const Eigen::Vector3f& vc = vrow[u];
+            const Eigen::Vector3f& nc = nrow[u];
+            if (!isValid(vc) || !isValid(nc)) continue;
+            const Eigen::Vector3f p = R * vc + t;
+            const Eigen::Vector3f pm = Rm * p + tm;
+            if (pm.z() <= 0) continue;
+            const int mu = static_cast<int>(std::lrintf(K.fx * pm.x() / pm.z() + K.cx));
+            const int mv = static_cast<int>(std::lrintf(K.fy * pm.y() / pm.z() + K.cy));
+            if (mu < 0 || mv < 0 || mu >= K.width || mv >= K.height) continue;
+            const Eigen::Vector3f& q = MV(mu, mv);
+            const Eigen::Vector3f& nq = MN(mu, mv);
+            if (!isValid(q) || !isValid(nq)) continue;
+            ++valid;  // the model has something here to agree or disagree with
+            const Eigen::Vector3f d = p - q;
+            if (d.squaredNorm() > max_d2) continue;
+            if ((R * nc).dot(nq) < min_cos) continue;
+            const float res = nq.dot(d);
+            const Eigen::Vector3f c = p.cross(nq);
+            const float J[6] = {c.x(), c.y(), c.z(), nq.x(), nq.y(), nq.z()};
+            int k = 0;
+            for (int i = 0; i < 6; ++i) {
+              for (int j = i; j < 6; ++j)
+                a[k++] += J[i] * J[j];
+              b[i] -= J[i] * res;
+            }
+            e += res * res;
+            ++cnt;
+          }
+          for (int i = 0; i < 21; ++i)
+            acc.ata[i] += a[i];
+          for (int i = 0; i < 6; ++i)
+            acc.atb[i] += b[i];
+          acc.err += e;
+          acc.count += cnt;
+          acc.valid += valid;
+        }
+        return acc;
+      },
+      [](Normals x, const Normals& y) {
+        x.add(y);
+        return x;
+      });
+}
+
+}  // namespace
+
+IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, const Pose& initial,
+                            const IcpParams& params) {
+  IcpResult result;
+  result.pose = initial;
+  Pose T = initial;
+  const float min_cos = static_cast<float>(std::cos(params.max_normal_angle_deg * M_PI / 180.0));
+  const int levels = std::min(params.levels, frame.levels);
+  bool any_solved = false;
+  for (int l = levels - 1; l >= 0; --l) {
+    const int stride = l == 0 ? params.finest_stride : 1;
+    // Coarser levels see coarser points: allow proportionally larger gaps.
+    const float max_dist = static_cast<float>(params.max_distance_m);
+    for (int it = 0; it < params.iterations[l]; ++it) {
+      const Normals s =
+          accumulate(frame.vertices[l], frame.normals[l], stride, model, T, max_dist, min_cos);
+      ++result.iterations;
+      if (l == 0) {
+        result.inliers = s.count;
+        result.inlier_ratio = s.valid > 0 ? static_cast<double>(s.count) / s.valid : 0.0;
+        result.rms_residual_m = s.count > 0 ? std::sqrt(s.err / s.count) : 0.0;
+      }
+      if (s.count < 50) {
+        if (l == 0) {
+          result.solved = false;
+          result.pose = T;
+          return result;
+        }
+        break;
+      }
+      Eigen::Matrix<double, 6, 6> A;
+      Eigen::Matrix<double, 6, 1> b;
+      int k = 0;
+      for (int i = 0; i < 6; ++i) {
+        for (int j = i; j < 6; ++j)
+          A(i, j) = A(j, i) = s.ata[k++];
+        b[i] = s.atb[i];
+      }
+      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
+      if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) break;
+      // A rank-deficient system (a plane alone: sliding is free) has a tiny
+      // pivot; its solution is meaningless along that direction.
+      const auto D = ldlt.vectorD();
+      if (D.minCoeff() <= 1e-9 * D.maxCoeff()) break;
+      const Eigen::Matrix<double, 6, 1> x = ldlt.solve(b);
+      if (!x.allFinite()) break;
+      const Eigen::Vector3d w = x.head<3>();
+      Pose dT = Pose::Identity();
+      const double angle = w.norm();
+      if (angle > 1e-12) dT.linear() = Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+      dT.translation() = x.tail<3>();
+      T = dT * T;
+      any_solved = true;
+      if (angle < params.convergence_rotation_rad &&
+          x.tail<3>().norm() < params.convergence_translation_m)
+        break;
+    }
+  }
+  result.pose = T;
+  result.solved = any_solved && result.inliers >= 50;
+  return result;
+}
+
+}  // namespace headscan::fusion

@@ -1,0 +1,43 @@
+#pragma once
+// Projective point-to-plane ICP, frame to model (Newcombe et al. 2011,
+// sec. 3.5; point-to-plane: Chen & Medioni 1992; linearisation: Low 2004).
+// Coarse to fine over the frame's pyramid; each iteration finds
+// correspondences by projecting the frame's points into the model's raycast
+// maps, rejects them by distance and normal angle, accumulates the 6x6
+// normal equations in parallel (TBB) and solves them with Eigen's LDLT.
+
+#include "engine/core/camera.h"
+#include "engine/fusion/depth_pyramid.h"
+#include "engine/fusion/fusion_params.h"
+#include "engine/fusion/image.h"
+
+namespace headscan::fusion {
+
+struct IcpResult {
+  Pose pose = Pose::Identity();  // T_world_camera of the frame
+  /// False when the system was degenerate or had too few correspondences;
+  /// `pose` is then the last good estimate.
+  bool solved = false;
+  double rms_residual_m = 0;  // point-to-plane, inliers of the last finest-level iteration
+  /// Inliers / the frame's points that project onto a model point, at the
+  /// finest level: parts of the frame outside the volume do not count.
+  double inlier_ratio = 0;
+  int inliers = 0;
+  int iterations = 0;
+};
+
+/// The model the frame is aligned to: world-frame vertex and normal maps
+/// raycast from camera `camera` at `pose`.
+struct ModelView {
+  const PointMap* vertices = nullptr;
+  const PointMap* normals = nullptr;
+  PinholeF camera;
+  Pose pose = Pose::Identity();
+};
+
+/// Aligns `frame` (camera-frame pyramid) to `model`, starting from `initial`
+/// (T_world_camera). Pure function of its inputs; parallel inside.
+IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, const Pose& initial,
+                            const IcpParams& params);
+
+}  // namespace headscan::fusion

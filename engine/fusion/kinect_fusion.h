@@ -1,0 +1,95 @@
+#pragma once
+// The reconstruction loop: KinectFusion (Newcombe et al. 2011) with the
+// hardware (IMU + odometry) pose of Zhang et al. as ICP's initial guess, as a
+// blend partner of the ICP pose and as the fallback when tracking is lost.
+//
+// Per frame: validate (garbage frames are rejected with a reason and the
+// loop goes on), depth to metres, bilateral filter, 3-level vertex/normal
+// pyramid, ICP against the model raycast at the previous pose, loss check,
+// pose blend, TSDF integration, raycast of the new model. Every buffer lives
+// as long as the pipeline: the per-frame loop allocates nothing.
+
+#include <optional>
+#include <string>
+
+#include "engine/core/camera.h"
+#include "engine/fusion/depth_pyramid.h"
+#include "engine/fusion/fusion_params.h"
+#include "engine/fusion/icp.h"
+#include "engine/fusion/tsdf_volume.h"
+#include "engine/session/session.h"
+
+namespace headscan::fusion {
+
+/// Milliseconds spent per stage on one frame.
+struct StageTimings {
+  double filter_ms = 0;  // depth to metres, bilateral filter, pyramid, normals
+  double icp_ms = 0;
+  double integrate_ms = 0;
+  double raycast_ms = 0;
+  double total() const { return filter_ms + icp_ms + integrate_ms + raycast_ms; }
+};
+
+struct FrameResult {
+  Pose pose = Pose::Identity();  // T_world_camera used for this frame
+  TrackingRecord record;
+  StageTimings timings;
+  bool integrated = false;
+};
+
+/// Why a frame cannot be used at all (empty when usable): wrong size, bad
+/// intrinsics, all zero, all out of range. Does not look at the pose.
+std::string frameRejectionReason(const DepthImage& depth, const CameraIntrinsics& expected,
+                                 double min_valid_fraction);
+
+/// The volume origin (centre of voxel 0) that centres the volume on `centre`.
+Eigen::Vector3d volumeOriginForCentre(const VolumeParams& volume, const Eigen::Vector3d& centre);
+
+class KinectFusion {
+ public:
+  /// `params.volume.origin_m` must be set (see volumeOriginForCentre).
+  /// @throws InputError when parameters or intrinsics are invalid.
+  KinectFusion(const FusionParams& params, const CameraIntrinsics& intrinsics);
+
+  /// The pose of the first frame when no hardware pose comes with it
+  /// (default: identity).
+  void setInitialPose(const Pose& T_world_camera) { initial_pose_ = T_world_camera; }
+
+  /// Processes one frame. `hardware_pose` (T_world_camera from IMU and
+  /// odometry, time-aligned to this frame) is optional; it is ignored when
+  /// params.pose.use_hardware is false.
+  FrameResult processFrame(const DepthImage& depth, const std::optional<Pose>& hardware_pose,
+                           int frame_index);
+
+  const FusionParams& params() const { return params_; }
+  const TsdfVolume& volume() const { return volume_; }
+  /// The model as last raycast (world frame), and the pose it was cast from.
+  const PointMap& modelVertices() const { return model_vertices_; }
+  const PointMap& modelNormals() const { return model_normals_; }
+  const Pose& modelPose() const { return model_pose_; }
+  const DepthPyramid& pyramid() const { return pyramid_; }
+  bool initialised() const { return initialised_; }
+
+ private:
+  Pose predictPose(const std::optional<Pose>& hw) const;
+
+  FusionParams params_;
+  CameraIntrinsics intrinsics_;
+  PinholeF camera_;
+  TsdfVolume volume_;
+  DepthMap raw_;
+  DepthPyramid pyramid_;
+  PointMap model_vertices_;
+  PointMap model_normals_;
+  Pose model_pose_ = Pose::Identity();
+  Pose initial_pose_ = Pose::Identity();
+  Pose pose_ = Pose::Identity();       // last frame's pose
+  Pose prev_pose_ = Pose::Identity();  // the one before (constant-velocity prediction)
+  std::optional<Pose> prev_hw_;
+  bool initialised_ = false;
+  bool have_model_ = false;
+  bool lost_ = false;
+  int tracked_frames_ = 0;
+};
+
+}  // namespace headscan::fusion

@@ -1,0 +1,83 @@
+#pragma once
+// The per-voxel and per-sample arithmetic of the TSDF, as small pure inline
+// functions. Every loop (integration, raycast, meshing, a later GPU backend)
+// calls these and nothing else touches the voxel encoding (InfiniTAM's
+// ITMSceneReconstructionEngine_Shared.h habit).
+//
+// Conventions: the TSDF is positive in front of the surface (free space seen
+// by the camera), negative behind it, stored normalised by the truncation
+// distance mu into [-1, 1] as int16. A voxel with weight 0 was never observed.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace headscan::fusion {
+
+/// 4 bytes: 256^3 voxels take 64 MiB.
+struct Voxel {
+  std::int16_t tsdf = kTsdfMax;
+  std::uint16_t weight = 0;
+  static constexpr std::int16_t kTsdfMax = 32767;
+};
+static_assert(sizeof(Voxel) == 4, "voxels must stay compact");
+
+inline float decodeTsdf(std::int16_t v) {
+  return static_cast<float>(v) * (1.0f / 32767.0f);
+}
+inline std::int16_t encodeTsdf(float f) {
+  f = std::clamp(f, -1.0f, 1.0f);
+  return static_cast<std::int16_t>(std::lrintf(f * 32767.0f));
+}
+
+/// The signed distance sdf (metres, measured depth minus the voxel's depth
+/// along the optical axis) becomes a normalised TSDF sample, or nothing when
+/// the voxel lies more than mu behind the measured surface (occluded, unknown).
+inline bool tsdfSample(float sdf_m, float inv_truncation, float& tsdf) {
+  const float f = sdf_m * inv_truncation;
+  if (f < -1.0f) return false;
+  tsdf = f > 1.0f ? 1.0f : f;
+  return true;
+}
+
+/// The weighted running average of KinectFusion (Newcombe et al. 2011,
+/// eq. 11-12) with unit measurement weight and the weight truncated at
+/// W_alpha = `max_weight`: F <- (W F + f) / (W + 1), W <- min(W + 1, W_alpha),
+/// so that once W reaches W_alpha the average forgets old frames (a moving
+/// average, which lets the model follow a moving subject).
+inline Voxel updateVoxel(Voxel v, float tsdf, std::uint16_t max_weight) {
+  const float w = static_cast<float>(v.weight);
+  const float f = (decodeTsdf(v.tsdf) * w + tsdf) / (w + 1.0f);
+  v.tsdf = encodeTsdf(f);
+  v.weight = static_cast<std::uint16_t>(std::min<int>(v.weight + 1, max_weight));
+  return v;
+}
+
+/// Trilinear interpolation of the 8 corners c[0..7] (index bit 0 = +x,
+/// bit 1 = +y, bit 2 = +z) at fractions (fx, fy, fz) in [0, 1].
+inline float trilinear(const float c[8], float fx, float fy, float fz) {
+  const float x00 = c[0] + (c[1] - c[0]) * fx;
+  const float x10 = c[2] + (c[3] - c[2]) * fx;
+  const float x01 = c[4] + (c[5] - c[4]) * fx;
+  const float x11 = c[6] + (c[7] - c[6]) * fx;
+  const float y0 = x00 + (x10 - x00) * fy;
+  const float y1 = x01 + (x11 - x01) * fy;
+  return y0 + (y1 - y0) * fz;
+}
+
+/// Raycast step (metres along the ray) at a sample whose interpolated
+/// normalised TSDF is `tsdf`: far from the surface the TSDF says how far it is
+/// at least (times a safety factor, as the TSDF is a projective distance);
+/// never less than `min_step_m`, about a voxel, so the zero crossing is
+/// bracketed by two samples.
+inline float raycastStep(float tsdf, float truncation_m, float min_step_m) {
+  return std::max(min_step_m, 0.8f * tsdf * truncation_m);
+}
+
+/// The zero crossing between samples (t0, f0 > 0) and (t1, f1 < 0) by linear
+/// interpolation, exact for a planar surface inside the band.
+inline float refineZeroCrossing(float t0, float f0, float t1, float f1) {
+  return t0 + (t1 - t0) * f0 / (f0 - f1);
+}
+
+}  // namespace headscan::fusion

@@ -1,0 +1,17 @@
+set(fusion_test_sources
+  fusion_params_test.cpp
+  depth_pyramid_test.cpp
+  icp_test.cpp
+  pose_blend_test.cpp
+  tsdf_volume_test.cpp
+  kinect_fusion_test.cpp
+)
+if(TARGET headscan::engine_meshing)
+  list(APPEND fusion_test_sources tsdf_mesh_test.cpp)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/engine/fusion/hardware_pose.cpp AND TARGET headscan::engine_session)
+  list(APPEND fusion_test_sources hardware_pose_test.cpp)
+endif()
+headscan_test(test_engine_fusion
+  SOURCES ${fusion_test_sources}
+  DEPS headscan::engine_fusion)

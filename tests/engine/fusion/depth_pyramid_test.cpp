@@ -1,0 +1,79 @@
+#include "engine/fusion/depth_pyramid.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "synthetic_scene.h"
+
+namespace headscan::fusion {
+namespace {
+
+TEST(DepthPyramid, BilateralFilterSmoothsNoiseAndKeepsEdges) {
+  // Two planes, 1.0 and 1.3 m, split at u = 256, with 3 mm noise.
+  DepthMap in;
+  in.resize(512, 424);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.003f);
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u)
+      in(u, v) = (u < 256 ? 1.0f : 1.3f) + noise(rng);
+  in(100, 100) = 0;  // a hole stays a hole
+  FilterParams fp;
+  DepthMap out;
+  bilateralFilter(in, fp, out);
+  double se_in = 0, se_out = 0;
+  int n = 0;
+  for (int v = 10; v < 414; ++v)
+    for (int u = 10; u < 246; ++u) {
+      if (u == 100 && v == 100) continue;
+      se_in += (in(u, v) - 1.0) * (in(u, v) - 1.0);
+      se_out += (out(u, v) - 1.0) * (out(u, v) - 1.0);
+      ++n;
+    }
+  EXPECT_LT(std::sqrt(se_out / n), 0.5 * std::sqrt(se_in / n));
+  EXPECT_EQ(out(100, 100), 0.0f);
+  // Next to the edge, neither side leaks into the other.
+  for (int v = 10; v < 414; ++v) {
+    EXPECT_NEAR(out(255, v), 1.0f, 0.01f);
+    EXPECT_NEAR(out(256, v), 1.3f, 0.01f);
+  }
+}
+
+TEST(DepthPyramid, VertexAndNormalMapsOfAPlane) {
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, 0.1, -1).normalized();
+  test::Scene scene;
+  scene.planes.push_back({n, n.dot(Eigen::Vector3d(0, 0, 1.0))});
+  const CameraIntrinsics K = test::testCamera();
+  DepthPyramid p;
+  depthToMetres(scene.render(K, Pose::Identity()), p.depth[0]);
+  p.build(K, 3, 0.02f);
+  ASSERT_EQ(p.levels, 3);
+  for (int l = 0; l < 3; ++l) {
+    EXPECT_EQ(p.vertices[l].width, K.width >> l);
+    int valid = 0;
+    for (std::size_t i = 0; i < p.vertices[l].data.size(); ++i) {
+      if (!isValid(p.normals[l].data[i])) continue;
+      ++valid;
+      EXPECT_NEAR(n.dot(p.vertices[l].data[i].cast<double>()), scene.planes[0].offset, 2e-4);
+      EXPECT_GT(p.normals[l].data[i].cast<double>().dot(n), 0.995) << "level " << l;
+    }
+    EXPECT_GT(valid, p.vertices[l].data.size() * 9 / 10);
+  }
+}
+
+TEST(DepthPyramid, DepthOutsideTheCameraRangeIsDropped) {
+  CameraIntrinsics K = test::testCamera();
+  DepthImage raw = DepthImage::zeros(K);
+  raw.data[0] = 200;    // 0.2 m: nearer than 0.3 m
+  raw.data[1] = 1000;   // 1 m
+  raw.data[2] = 60000;  // 60 m
+  DepthMap m;
+  EXPECT_EQ(depthToMetres(raw, m), 1);
+  EXPECT_EQ(m.data[0], 0.0f);
+  EXPECT_FLOAT_EQ(m.data[1], 1.0f);
+  EXPECT_EQ(m.data[2], 0.0f);
+}
+
+}  // namespace
+}  // namespace headscan::fusion

@@ -1,0 +1,52 @@
+#include "engine/fusion/fusion_params.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/core/error.h"
+
+namespace headscan::fusion {
+namespace {
+
+TEST(FusionParams, DefaultsAreThePaperAndTheIssue) {
+  const FusionParams p;
+  EXPECT_EQ(p.validate(), "");
+  EXPECT_EQ(p.volume.resolution, 256);
+  EXPECT_DOUBLE_EQ(p.volume.voxel_size_m, 0.002);
+  EXPECT_DOUBLE_EQ(p.pose.icp_weight, 0.8);
+  EXPECT_DOUBLE_EQ(p.pose.hardware_weight, 0.2);
+  // 256^3 voxels of 4 bytes: 64 MiB, within the 150 MB budget.
+  EXPECT_LE(256.0 * 256 * 256 * 4, 150e6);
+}
+
+TEST(FusionParams, RoundTripsThroughJson) {
+  FusionParams p;
+  p.volume.voxel_size_m = 0.003;
+  p.volume.origin_m = Eigen::Vector3d(0.1, -0.2, 0.9);
+  p.icp.iterations[2] = 7;
+  p.pose.mode = BlendMode::Relative;
+  p.pose.icp_weight = 0.6;
+  const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
+  EXPECT_EQ(q.toJson(), p.toJson());
+  EXPECT_TRUE(q.volume.origin_m.isApprox(p.volume.origin_m));
+  // An unplaced volume stays unplaced.
+  const FusionParams r = FusionParams::fromJson(FusionParams().toJson(), "test");
+  EXPECT_FALSE(r.volume.origin_m.allFinite());
+}
+
+TEST(FusionParams, BadFieldsNameTheField) {
+  nlohmann::json j = {{"volume", {{"resolution", 100}}}};
+  try {
+    FusionParams::fromJson(j, "manifest.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("volume.resolution"), std::string::npos);
+  }
+  EXPECT_THROW(FusionParams::fromJson({{"icp", {{"max_distance_m", "far"}}}}, "m"), InputError);
+  EXPECT_THROW(FusionParams::fromJson({{"pose", {{"mode", "sideways"}}}}, "m"), InputError);
+  EXPECT_THROW(FusionParams::fromJson({{"pose", {{"icp_weight", 0}, {"hardware_weight", 0}}}}, "m"),
+               InputError);
+}
+
+}  // namespace
+}  // namespace headscan::fusion

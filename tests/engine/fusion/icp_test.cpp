@@ -1,0 +1,94 @@
+// ICP recovers a known motion between two analytic frames.
+#include "engine/fusion/icp.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/fusion/depth_pyramid.h"
+#include "synthetic_scene.h"
+
+namespace headscan::fusion {
+namespace {
+
+// Model maps of frame A in the world frame, as the raycast would give them.
+void worldMaps(const DepthPyramid& p, const Pose& T, PointMap& V, PointMap& N) {
+  V = p.vertices[0];
+  N = p.normals[0];
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  for (std::size_t i = 0; i < V.data.size(); ++i) {
+    if (isValid(V.data[i])) V.data[i] = R * V.data[i] + t;
+    if (isValid(N.data[i])) N.data[i] = R * N.data[i];
+  }
+}
+
+void buildPyramid(const DepthImage& img, const FusionParams& params, DepthPyramid& pyr) {
+  DepthMap raw;
+  depthToMetres(img, raw);
+  bilateralFilter(raw, params.filter, pyr.depth[0]);
+  pyr.build(img.intrinsics, params.icp.levels, static_cast<float>(params.filter.sigma_depth_m));
+}
+
+struct Motion {
+  Eigen::Vector3d axis;
+  double angle_deg;
+  Eigen::Vector3d translation;
+};
+
+class IcpMotion : public ::testing::TestWithParam<Motion> {};
+
+TEST_P(IcpMotion, RecoversKnownMotionWithinHalfMillimetreAndTenthDegree) {
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  const Pose A = test::orbitPose(0.3);
+  const Motion m = GetParam();
+  Pose delta = Pose::Identity();
+  delta.linear() = Eigen::AngleAxisd(m.angle_deg * M_PI / 180, m.axis.normalized()).matrix();
+  delta.translation() = m.translation;
+  const Pose B = A * delta;  // the camera moved by `delta` in its own frame
+
+  FusionParams params;
+  params.icp.iterations[0] = 10;
+  params.icp.iterations[1] = 10;
+  params.icp.iterations[2] = 10;
+  DepthPyramid pa, pb;
+  buildPyramid(scene.render(K, A), params, pa);
+  buildPyramid(scene.render(K, B), params, pb);
+  PointMap MV, MN;
+  worldMaps(pa, A, MV, MN);
+  const ModelView model{&MV, &MN, PinholeF::from(K), A};
+
+  const IcpResult r = alignFrameToModel(pb, model, A, params.icp);
+  ASSERT_TRUE(r.solved);
+  EXPECT_LT(translationDistanceBetween(r.pose, B), 0.0005)
+      << "started " << translationDistanceBetween(A, B) * 1000 << " mm away";
+  EXPECT_LT(rotationAngleBetween(r.pose, B) * 180 / M_PI, 0.1);
+  EXPECT_GT(r.inlier_ratio, 0.8);
+  EXPECT_LT(r.rms_residual_m, 0.001);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Motions, IcpMotion,
+    ::testing::Values(Motion{Eigen::Vector3d::UnitY(), 2.0, {0.01, 0.0, 0.0}},
+                      Motion{Eigen::Vector3d(1, 1, 0), 3.0, {-0.005, 0.008, 0.012}},
+                      Motion{Eigen::Vector3d(0.2, -1, 0.4), 1.0, {0.02, -0.01, 0.0}}));
+
+TEST(Icp, FailsCleanlyWithoutCorrespondences) {
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  FusionParams params;
+  DepthPyramid pa;
+  buildPyramid(scene.render(K, test::orbitPose(0.0)), params, pa);
+  PointMap MV, MN;
+  MV.resize(K.width, K.height);
+  MN.resize(K.width, K.height);
+  std::fill(MV.data.begin(), MV.data.end(), invalidPoint());
+  std::fill(MN.data.begin(), MN.data.end(), invalidPoint());
+  const ModelView model{&MV, &MN, PinholeF::from(K), test::orbitPose(0.0)};
+  const IcpResult r = alignFrameToModel(pa, model, test::orbitPose(0.0), params.icp);
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.inliers, 0);
+  EXPECT_TRUE(r.pose.isApprox(test::orbitPose(0.0)));
+}
+
+}  // namespace
+}  // namespace headscan::fusion

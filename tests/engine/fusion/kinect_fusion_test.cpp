@@ -1,0 +1,132 @@
+// The whole loop on analytic frames: tracking an orbit, garbage frames
+// rejected with a reason while tracking goes on, a deliberate jump detected
+// as a loss and recovered from.
+#include "engine/fusion/kinect_fusion.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "synthetic_scene.h"
+
+namespace headscan::fusion {
+namespace {
+
+FusionParams testParams() {
+  FusionParams p;
+  p.volume.resolution = 128;
+  p.volume.voxel_size_m = 0.003;
+  p.volume.truncation_m = 0.012;
+  p.volume.origin_m = volumeOriginForCentre(p.volume, {0, 0, 0.1});
+  return p;
+}
+
+TEST(KinectFusion, TracksAnOrbitWithoutHardwarePose) {
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  KinectFusion kf(testParams(), K);
+  kf.setInitialPose(test::orbitPose(0));
+  double worst_t = 0, worst_r = 0;
+  for (int i = 0; i < 12; ++i) {
+    const Pose truth = test::orbitPose(i * 0.03);  // 1.7 degrees (2 cm) a frame
+    const FrameResult r = kf.processFrame(scene.render(K, truth), std::nullopt, i);
+    EXPECT_EQ(r.record.state, TrackingState::Good) << i << ": " << r.record.reason;
+    EXPECT_TRUE(r.integrated);
+    worst_t = std::max(worst_t, translationDistanceBetween(r.pose, truth));
+    worst_r = std::max(worst_r, rotationAngleBetween(r.pose, truth));
+  }
+  EXPECT_LT(worst_t, 0.002);
+  EXPECT_LT(worst_r * 180 / M_PI, 0.2);
+}
+
+TEST(KinectFusion, GarbageFramesAreRejectedWithAReasonAndTrackingGoesOn) {
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  KinectFusion kf(testParams(), K);
+  kf.setInitialPose(test::orbitPose(0));
+  ASSERT_EQ(kf.processFrame(scene.render(K, test::orbitPose(0)), std::nullopt, 0).record.state,
+            TrackingState::Good);
+
+  DepthImage zeros = DepthImage::zeros(K);
+  DepthImage saturated = DepthImage::zeros(K);
+  std::fill(saturated.data.begin(), saturated.data.end(), 65535);
+  DepthImage nan_intrinsics = scene.render(K, test::orbitPose(0.02));
+  nan_intrinsics.intrinsics.fx = std::numeric_limits<double>::quiet_NaN();
+  DepthImage wrong_size = DepthImage::zeros(CameraIntrinsics::tumFreiburg3());
+  wrong_size.data.assign(wrong_size.data.size(), 1000);
+
+  int frame = 1;
+  for (const DepthImage* bad : {&zeros, &saturated, &nan_intrinsics, &wrong_size}) {
+    const FrameResult r = kf.processFrame(*bad, std::nullopt, frame++);
+    EXPECT_EQ(r.record.state, TrackingState::Rejected);
+    EXPECT_FALSE(r.integrated);
+    EXPECT_FALSE(r.record.reason.empty());
+  }
+  EXPECT_NE(frameRejectionReason(zeros, K, 0.02).find("every pixel is 0"), std::string::npos);
+  EXPECT_NE(frameRejectionReason(saturated, K, 0.02).find("out of range"), std::string::npos);
+  EXPECT_NE(frameRejectionReason(nan_intrinsics, K, 0.02).find("intrinsics"), std::string::npos);
+
+  // Good frames again: tracking goes on from where it was.
+  for (int i = 1; i <= 3; ++i) {
+    const Pose truth = test::orbitPose(i * 0.02);
+    const FrameResult r = kf.processFrame(scene.render(K, truth), std::nullopt, frame++);
+    EXPECT_NE(r.record.state, TrackingState::Rejected);
+    EXPECT_NE(r.record.state, TrackingState::Lost) << r.record.reason;
+    EXPECT_LT(translationDistanceBetween(r.pose, truth), 0.002);
+  }
+}
+
+TEST(KinectFusion, DeliberateJumpIsDetectedAsLossAndRecovered) {
+  // The camera orbits smoothly and the hardware pose follows it; for three
+  // frames the depth comes from a camera knocked away (the sensor looks
+  // elsewhere); ICP must not follow, the hardware pose carries the loop, and
+  // tracking resumes when the model agrees again.
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  KinectFusion kf(testParams(), K);
+  std::vector<TrackingState> states;
+  double worst_after = 0;
+  for (int i = 0; i < 14; ++i) {
+    const Pose truth = test::orbitPose(i * 0.03);
+    Pose seen = truth;
+    if (i >= 6 && i < 9) {
+      Pose knock = Pose::Identity();
+      knock.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 0.3, 0).normalized()).matrix();
+      knock.translation() = Eigen::Vector3d(0.1, -0.05, 0.05);
+      seen = truth * knock;
+    }
+    const FrameResult r = kf.processFrame(scene.render(K, seen), truth, i);
+    states.push_back(r.record.state);
+    if (i >= 6 && i < 9) {
+      EXPECT_EQ(r.record.state, TrackingState::Lost) << "frame " << i;
+      EXPECT_FALSE(r.record.reason.empty());
+      EXPECT_FALSE(r.integrated) << "a lost frame must not corrupt the model";
+      EXPECT_LT(translationDistanceBetween(r.pose, truth), 0.003) << "fallback: hardware pose";
+    }
+    if (i >= 10) worst_after = std::max(worst_after, translationDistanceBetween(r.pose, truth));
+  }
+  EXPECT_EQ(states[9], TrackingState::Recovered);
+  for (int i = 10; i < 14; ++i)
+    EXPECT_EQ(states[i], TrackingState::Good) << i;
+  EXPECT_LT(worst_after, 0.002);
+}
+
+TEST(KinectFusion, HardwarePoseIsTheInitialGuessForLargeMotions) {
+  // 6 cm between frames: beyond ICP's 3 cm correspondence gate from the
+  // previous pose, easy from the hardware's.
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  FusionParams p = testParams();
+  p.pose.icp_weight = 1.0;
+  p.pose.hardware_weight = 0.0;
+  KinectFusion kf(p, K);
+  for (int i = 0; i < 6; ++i) {
+    const Pose truth = test::orbitPose(i * 0.09);
+    const FrameResult r = kf.processFrame(scene.render(K, truth), truth, i);
+    EXPECT_EQ(r.record.state, TrackingState::Good) << i << ": " << r.record.reason;
+    EXPECT_LT(translationDistanceBetween(r.pose, truth), 0.002) << i;
+  }
+}
+
+}  // namespace
+}  // namespace headscan::fusion
