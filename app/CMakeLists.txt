@@ -1,8 +1,10 @@
 # The command line; each verb is one file that registers itself.
+add_subdirectory(report)
 add_executable(headscan
   cli/main.cpp
   cli/console.cpp
+  cli/verb_compare.cpp
 )
 target_include_directories(headscan PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(headscan PRIVATE headscan::engine headscan::devices CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(headscan PRIVATE headscan::report headscan::engine headscan::devices CLI11::CLI11 nlohmann_json::nlohmann_json)
 headscan_set_warnings(headscan)
