@@ -34,10 +34,21 @@
 
 namespace headscan {
 
+/// The format version this build writes and the newest it reads. A manifest
+/// of a newer version is refused (InputError naming both versions); older
+/// versions are read as they were specified (docs/session-format.md).
 inline constexpr int kSessionFormatVersion = 1;
+/// TUM RGB-D depth PNGs store 5000 units per metre.
+inline constexpr double kTumDepthUnitsPerMetre = 5000.0;
+/// Largest |t_depth - t_groundtruth| (seconds) for which a TUM frame gets the
+/// nearest ground-truth pose; associate.py's default max_difference.
+inline constexpr double kTumMaxTimeDifferenceS = 0.02;
+/// The writer writes buffered IMU/odometry/ground-truth lines at least this
+/// often (and on flush()/close()).
+inline constexpr double kSessionFlushIntervalS = 1.0;
 
 struct ImuSample {
-  double t = 0;                         // seconds, session clock
+  double t = 0;                                     // seconds, session clock
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // rad/s, camera frame
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // m/s^2 (specific force), camera frame
   Eigen::Vector3d mag = Eigen::Vector3d::Zero();    // microtesla, camera frame
@@ -50,6 +61,8 @@ struct OdometrySample {
 };
 
 struct FrameRecord {
+  /// The `index` column of frames.csv; pose and tracking files are keyed by
+  /// it. Equal to the frame's position unless the reader skipped a frame.
   int index = 0;
   double t = 0;      // seconds, session clock
   std::string file;  // relative to the session directory
@@ -62,12 +75,12 @@ struct SessionManifest {
   CameraIntrinsics intrinsics;
   double depth_units_per_metre = 1000.0;
   double frame_rate_hz = 30.0;
-  double clock_offset_s = 0.0;  // depth clock minus IMU clock, as measured
+  double clock_offset_s = 0.0;                       // depth clock minus IMU clock, as measured
   nlohmann::json robot = nlohmann::json::object();   // wheel radius, track, rpm, ticks/rev ...
   nlohmann::json sensor = nlohmann::json::object();  // IMU rates, noise parameters ...
   nlohmann::json scene = nlohmann::json::object();   // simulator: scene and subject
   nlohmann::json stages = nlohmann::json::object();  // "reconstruct": {...}, "select": {...}
-  bool complete = false;  // set when the writer closed normally
+  bool complete = false;                             // set when the writer closed normally
 
   nlohmann::json toJson() const;
   /// @throws InputError naming `source` and the field that is wrong.
@@ -85,11 +98,18 @@ struct TrackingRecord {
 };
 
 /// A session opened for reading (a directory we wrote, or a TUM sequence).
+/// Frames are addressed by position i in [0, frameCount()).
 class Session {
  public:
-  /// @throws InputError when `dir` is not a session (no manifest, unreadable,
-  /// manifest of a newer format version, malformed fields). A half-written
-  /// last frame, a truncated CSV line or a missing frame file is a warning.
+  /// Reads the manifest, the frame index (checking each listed PNG's header,
+  /// size and end, without decoding it), the IMU and odometry samples and the
+  /// optional pose and tracking files.
+  /// @throws InputError when `dir` is not a session (no manifest.json nor
+  /// depth.txt, a file instead of a directory, unreadable), or its manifest
+  /// is of a newer format version, malformed JSON, has a missing or
+  /// wrong-typed field or invalid intrinsics, or a CSV file has the wrong
+  /// header. A half-written last frame, a cut-off CSV line, a missing or
+  /// cut-off frame file is a warning (see warnings()) and is skipped.
   static Session open(const std::filesystem::path& dir);
 
   const std::filesystem::path& directory() const { return dir_; }
@@ -109,14 +129,26 @@ class Session {
   bool hasGroundTruth() const { return !groundTruth_.empty(); }
   /// Ground-truth T_world_camera for frame i (TUM: nearest-time association).
   std::optional<Pose> groundTruthPose(int i) const;
+  /// Pose written by `reconstruct` (estimated/poses.txt) for frame i.
   std::optional<Pose> estimatedPose(int i) const;
+  /// Ground-truth and estimated poses keyed by FrameRecord::index.
+  const std::map<int, Pose>& groundTruthPoses() const { return groundTruth_; }
+  const std::map<int, Pose>& estimatedPoses() const { return estimated_; }
+  /// Last frame's timestamp minus the first's (0 with fewer than two frames).
+  double durationS() const {
+    return frames_.size() < 2 ? 0.0 : frames_.back().t - frames_.front().t;
+  }
   const std::vector<TrackingRecord>& tracking() const { return tracking_; }
 
   /// TUM only: frames listed in depth.txt whose PNG is not in the directory.
   const std::vector<std::string>& missingListedFrames() const { return missingListed_; }
 
-  std::filesystem::path groundTruthSubjectMesh() const { return dir_ / "groundtruth" / "subject.ply"; }
-  std::filesystem::path groundTruthVisibleMesh() const { return dir_ / "groundtruth" / "visible.ply"; }
+  std::filesystem::path groundTruthSubjectMesh() const {
+    return dir_ / "groundtruth" / "subject.ply";
+  }
+  std::filesystem::path groundTruthVisibleMesh() const {
+    return dir_ / "groundtruth" / "visible.ply";
+  }
 
  private:
   std::filesystem::path dir_;
@@ -148,18 +180,29 @@ class SessionWriter {
   SessionWriter& operator=(const SessionWriter&) = delete;
 
   /// Writes the frame; returns its index. The frame is acknowledged (will be
-  /// found by a reader after a crash) once this returns.
+  /// found by a reader after a crash, even a power cut) once this returns:
+  /// PNG written to a temporary file, fsync'd, renamed, directory fsync'd,
+  /// then its frames.csv line appended and fdatasync'd.
+  /// @throws InputError when the image's size or depth units differ from the
+  /// manifest's, `t` is not finite, or the disk refuses the write.
   int addFrame(double t, const DepthImage& depth);
+  /// Buffered; on disk within kSessionFlushIntervalS. @throws InputError for
+  /// non-finite values or when an earlier background write failed.
   void addImu(const ImuSample& sample);
   void addOdometry(const OdometrySample& sample);
+  /// `frame` is the index addFrame returned. Buffered like the samples.
   void addGroundTruthPose(int frame, const Pose& T_world_camera);
 
   /// Replaces the manifest atomically (e.g. to add stage parameters).
+  /// format_version and complete are the writer's to set.
+  /// @throws InputError when the manifest is invalid, or changes image size
+  /// or depth units after frames were recorded.
   void updateManifest(const SessionManifest& manifest);
   const SessionManifest& manifest() const;
   /// Forces buffered samples to disk (fsync).
   void flush();
-  /// Marks the session complete and closes the files.
+  /// Marks the session complete and closes the files. Idempotent; any other
+  /// call after close() throws std::logic_error.
   void close();
 
   const std::filesystem::path& directory() const;
@@ -170,12 +213,18 @@ class SessionWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Writes `estimated/poses.txt` (one pose per frame index) into a session.
+/// Writes `estimated/poses.txt` (one pose per FrameRecord::index) into a
+/// session, replacing it atomically. @throws InputError when the directory
+/// is not writable or a pose is not finite.
 void writeEstimatedPoses(const std::filesystem::path& sessionDir, const std::map<int, Pose>& poses);
-/// Writes `estimated/tracking.csv`.
+/// Writes `estimated/tracking.csv`, replacing it atomically.
 void writeTrackingRecords(const std::filesystem::path& sessionDir,
                           const std::vector<TrackingRecord>& records);
-/// Stores a stage's parameters (and results summary) under manifest.stages[stage].
+/// Stores a stage's parameters (and results summary) under
+/// manifest.stages[stage], replacing the manifest atomically. Not while a
+/// SessionWriter has the session open (its next manifest write would drop it).
+/// @throws InputError when the directory has no valid manifest.json (TUM
+/// sequences have none).
 void writeStageRecord(const std::filesystem::path& sessionDir, const std::string& stage,
                       const nlohmann::json& record);
 
