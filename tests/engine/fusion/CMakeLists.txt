@@ -9,7 +9,7 @@ set(fusion_test_sources
 if(TARGET headscan::engine_meshing)
   list(APPEND fusion_test_sources tsdf_mesh_test.cpp)
 endif()
-if(EXISTS ${PROJECT_SOURCE_DIR}/engine/fusion/hardware_pose.cpp AND TARGET headscan::engine_session)
+if(TARGET headscan::engine_session AND EXISTS ${PROJECT_SOURCE_DIR}/engine/robot/CMakeLists.txt)
   list(APPEND fusion_test_sources hardware_pose_test.cpp)
 endif()
 headscan_test(test_engine_fusion
