@@ -1,0 +1,4 @@
+# Command-line tests: each runs the built `headscan` (tests/support runCli).
+headscan_test(test_cli_session
+  SOURCES cli_session_test.cpp
+  DEPS headscan::engine_session headscan::engine_io nlohmann_json::nlohmann_json)
