@@ -48,14 +48,14 @@ inline constexpr double kTumMaxTimeDifferenceS = 0.02;
 inline constexpr double kSessionFlushIntervalS = 1.0;
 
 struct ImuSample {
-  double t = 0;                                     // seconds, session clock
+  double t = 0;  // seconds, sensor-board clock (session clock = t + clock_offset_s)
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // rad/s, camera frame
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // m/s^2 (specific force), camera frame
   Eigen::Vector3d mag = Eigen::Vector3d::Zero();    // microtesla, camera frame
 };
 
 struct OdometrySample {
-  double t = 0;                 // seconds, session clock
+  double t = 0;                 // seconds, sensor-board clock, as ImuSample::t
   std::int64_t left_ticks = 0;  // cumulative encoder counts
   std::int64_t right_ticks = 0;
 };

@@ -74,6 +74,7 @@ struct SessionWriter::Impl {
   std::mutex frameMutex;
   int framesFd = -1;
   int frames = 0;
+  Gray16Image pngBuffer;
 
   // Samples: appended to buffers by callers, written out by flushSamples.
   std::mutex bufferMutex;
@@ -236,10 +237,11 @@ int SessionWriter::addFrame(double t, const DepthImage& depth) {
   const int index = s.frames;
   char name[32];
   std::snprintf(name, sizeof name, "depth/%06d.png", index);
-  Gray16Image image;
+  // Reused between frames: a fresh 400 KiB buffer per frame costs page faults.
+  Gray16Image& image = s.pngBuffer;
   image.width = depth.width();
   image.height = depth.height();
-  image.pixels = depth.data;
+  image.pixels.assign(depth.data.begin(), depth.data.end());
   // Temporary file, fsync, rename, fsync of depth/ (writePng16, durable);
   // only then the index line that acknowledges the frame.
   writePng16(s.dir / name, image, true);

@@ -1,0 +1,115 @@
+// bench_session [DIR] [FRAMES]: writes FRAMES Kinect v2 sized frames (512 x
+// 424, a head-like surface in front of a wall, with holes) through
+// SessionWriter with 100 Hz IMU and odometry, then reads the session back.
+// Prints per-frame addFrame latency (every frame is fsync'd: PNG, its
+// directory and frames.csv) and read figures. A 30 Hz stream needs addFrame
+// under 33 ms.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/session/session.h"
+
+using namespace headscan;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms(Clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
+
+DepthImage syntheticFrame(const CameraIntrinsics& c, int frame) {
+  DepthImage d = DepthImage::zeros(c);
+  const double cxHead = c.width * (0.5 + 0.1 * std::sin(frame * 0.05));
+  for (int v = 0; v < c.height; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const double du = (u - cxHead) / 110.0, dv = (v - c.height * 0.45) / 140.0;
+      const double r2 = du * du + dv * dv;
+      double m = r2 < 1.0 ? 1.0 - 0.12 * std::sqrt(1.0 - r2) : 2.4;  // head at 1 m, wall at 2.4 m
+      m += 0.002 * std::sin(u * 0.7 + frame) * std::cos(v * 0.3);    // sensor-like ripple
+      const bool hole = ((u * 31 + v * 17 + frame * 7) % 97) == 0 || (r2 > 0.97 && r2 < 1.03);
+      d.data[static_cast<std::size_t>(v) * c.width + u] =
+          hole ? 0 : static_cast<std::uint16_t>(std::lround(m * 1000.0));
+    }
+  }
+  return d;
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * (v.size() - 1))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::filesystem::path dir =
+      argc > 1 ? std::filesystem::path(argv[1])
+               : std::filesystem::temp_directory_path() / "headscan-bench-session";
+  const int frames = argc > 2 ? std::stoi(argv[2]) : 150;
+  std::filesystem::remove_all(dir);
+
+  SessionManifest m;
+  m.device = "bench";
+  std::vector<DepthImage> images;
+  for (int i = 0; i < 8; ++i)
+    images.push_back(syntheticFrame(m.intrinsics, i));
+
+  std::vector<double> frameMs;
+  const auto start = Clock::now();
+  {
+    SessionWriter w(dir, m);
+    for (int i = 0; i < frames; ++i) {
+      const double t = i / 30.0;
+      for (int k = 0; k < 3; ++k) {
+        ImuSample s;
+        s.t = t + k / 100.0;
+        s.accel = {0, 9.81, 0};
+        w.addImu(s);
+        w.addOdometry({s.t, i * 22, i * 27});
+      }
+      const auto a = Clock::now();
+      w.addFrame(t, images[static_cast<std::size_t>(i) % images.size()]);
+      frameMs.push_back(ms(Clock::now() - a));
+    }
+    w.close();
+  }
+  const double totalMs = ms(Clock::now() - start);
+  std::uintmax_t bytes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "depth"))
+    bytes += e.file_size();
+
+  const auto o = Clock::now();
+  const Session s = Session::open(dir);
+  const double openMs = ms(Clock::now() - o);
+  const auto l = Clock::now();
+  std::size_t valid = 0;
+  for (int i = 0; i < s.frameCount(); ++i) {
+    const DepthImage d = s.loadDepth(i);
+    valid += static_cast<std::size_t>(
+        std::count_if(d.data.begin(), d.data.end(), [](auto x) { return x != 0; }));
+  }
+  const double loadMs = ms(Clock::now() - l);
+
+  std::printf("session bench: %d frames of %d x %d in %s\n", frames, m.intrinsics.width,
+              m.intrinsics.height, dir.c_str());
+  std::printf("addFrame ms: mean %.2f  median %.2f  p95 %.2f  max %.2f\n", totalMs / frames,
+              percentile(frameMs, 0.5), percentile(frameMs, 0.95),
+              *std::max_element(frameMs.begin(), frameMs.end()));
+  std::printf("sustained write rate: %.1f frames/s (30 Hz needs 30)\n",
+              frames / (totalMs / 1000.0));
+  std::printf("PNG size: %.1f KiB per frame (raw %.1f KiB)\n", bytes / 1024.0 / frames,
+              m.intrinsics.width * m.intrinsics.height * 2 / 1024.0);
+  std::printf("Session::open: %.1f ms (%d frames, %zu IMU samples, %zu warnings)\n", openMs,
+              s.frameCount(), s.imu().size(), s.warnings().size());
+  std::printf("loadDepth: %.2f ms per frame (%zu measured pixels in all)\n",
+              loadMs / s.frameCount(), valid);
+  std::filesystem::remove_all(dir);
+  return s.frameCount() == frames ? 0 : 1;
+}
