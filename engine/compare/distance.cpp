@@ -176,7 +176,7 @@ bool TriangleIndex::closed() const {
   return impl_->closed;
 }
 
-TriangleIndex::Hit TriangleIndex::closest(const Vec3d& p, double max_distance) const {
+TriangleIndex::Hit TriangleIndex::closest(const Vec3d& p, double max_distance, double bound) const {
   const Impl& m = *impl_;
   QueryState state{&m,           p, std::numeric_limits<double>::infinity(), -1, Feature::Face,
                    Vec3d::Zero()};
@@ -186,11 +186,22 @@ TriangleIndex::Hit TriangleIndex::closest(const Vec3d& p, double max_distance) c
   query.y = static_cast<float>(p.y());
   query.z = static_cast<float>(p.z());
   query.time = 0.0f;
-  query.radius = std::isfinite(max_distance) ? static_cast<float>(max_distance * (1.0 + 1e-6))
-                                             : std::numeric_limits<float>::infinity();
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  rtcPointQuery(m.scene, &query, &context, closestPointCallback, &state);
+  if (bound < max_distance) {
+    // The slack covers the query point's rounding to float, which the BVH sees.
+    query.radius = static_cast<float>(bound * (1.0 + 1e-5) + 1e-6 * p.cwiseAbs().maxCoeff());
+    rtcPointQuery(m.scene, &query, &context, closestPointCallback, &state);
+    if (state.best_prim < 0) {  // the bound was wrong after all: search without it
+      query.radius = std::isfinite(max_distance) ? static_cast<float>(max_distance * (1.0 + 1e-6))
+                                                 : std::numeric_limits<float>::infinity();
+      rtcPointQuery(m.scene, &query, &context, closestPointCallback, &state);
+    }
+  } else {
+    query.radius = std::isfinite(max_distance) ? static_cast<float>(max_distance * (1.0 + 1e-6))
+                                               : std::numeric_limits<float>::infinity();
+    rtcPointQuery(m.scene, &query, &context, closestPointCallback, &state);
+  }
 
   Hit hit;
   if (state.best_prim < 0) return hit;
@@ -269,33 +280,80 @@ Histogram histogramOf(const std::vector<float>& distances, double max, int bins)
   return h;
 }
 
+// Spreads the low 21 bits of v three apart (for a 63-bit Morton code).
+std::uint64_t spreadBits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+// The points in Morton (Z-curve) order, so that consecutive queries are
+// neighbours and each one's answer bounds the next one's search.
+std::vector<std::uint32_t> spatialOrder(const std::vector<Vec3d>& points) {
+  AxisBox box;
+  for (const Vec3d& p : points)
+    box.extend(p);
+  const Vec3d size = box.size().cwiseMax(Vec3d::Constant(1e-300));
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, points.size(), 8192),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          const Vec3d q = ((points[i] - box.min).array() / size.array() * 2097151.0).matrix();
+          const std::uint64_t code = spreadBits(static_cast<std::uint64_t>(q.x())) |
+                                     spreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
+                                     spreadBits(static_cast<std::uint64_t>(q.z())) << 2;
+          keyed[i] = {code, static_cast<std::uint32_t>(i)};
+        }
+      });
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(points.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+    order[i] = keyed[i].second;
+  return order;
+}
+
 // Distances (signed by `side` when `signs` is given) of every point, in parallel.
 void queryAll(const std::vector<Vec3d>& points, const TriangleIndex& target, double max_distance,
               std::vector<float>& distances, std::vector<signed char>* signs,
               const Progress& progress, const char* stage) {
   distances.assign(points.size(), std::numeric_limits<float>::quiet_NaN());
   if (signs) signs->assign(points.size(), 1);
+  if (points.size() > std::numeric_limits<std::uint32_t>::max())
+    throw inputError("samples", "more than 4 billion samples");
+  const std::vector<std::uint32_t> order = spatialOrder(points);
   std::atomic<bool> stop{false};
   std::atomic<std::size_t> done{0};
   const std::size_t grain = 2048;
   progress.report(0.0, stage);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), grain),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      if (stop.load(std::memory_order_relaxed)) return;
-                      if (progress.cancelled()) {
-                        stop = true;
-                        return;
-                      }
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                        const TriangleIndex::Hit hit = target.closest(points[i], max_distance);
-                        if (hit.face < 0) continue;
-                        distances[i] = static_cast<float>(hit.distance);
-                        if (signs) (*signs)[i] = static_cast<signed char>(hit.side);
-                      }
-                      const std::size_t total = done.fetch_add(range.size()) + range.size();
-                      progress.report(
-                          static_cast<double>(total) / static_cast<double>(points.size()), stage);
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, points.size(), grain),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        if (stop.load(std::memory_order_relaxed)) return;
+        if (progress.cancelled()) {
+          stop = true;
+          return;
+        }
+        bool have_last = false;
+        Vec3d last = Vec3d::Zero();
+        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+          const std::size_t i = order[k];
+          const double bound =
+              have_last ? (points[i] - last).norm() : std::numeric_limits<double>::infinity();
+          const TriangleIndex::Hit hit = target.closest(points[i], max_distance, bound);
+          if (hit.face < 0) continue;
+          last = hit.point;
+          have_last = true;
+          distances[i] = static_cast<float>(hit.distance);
+          if (signs) (*signs)[i] = static_cast<signed char>(hit.side);
+        }
+        const std::size_t total = done.fetch_add(range.size()) + range.size();
+        progress.report(static_cast<double>(total) / static_cast<double>(points.size()), stage);
+      });
   if (stop) throw Cancelled();
 }
 

@@ -47,7 +47,11 @@ class TriangleIndex {
   };
 
   /// Closest point on the surface to `p`, searching no farther than `max_distance`.
-  Hit closest(const Vec3d& p, double max_distance = std::numeric_limits<double>::infinity()) const;
+  /// `bound`, when finite, is a known upper bound of the distance (say, the
+  /// distance to a surface point found for a neighbouring query): it only
+  /// narrows the search, the answer is the same.
+  Hit closest(const Vec3d& p, double max_distance = std::numeric_limits<double>::infinity(),
+              double bound = std::numeric_limits<double>::infinity()) const;
 
   std::size_t degenerateFaces() const;
   /// True when every edge is shared by exactly two faces (so "inside" exists).

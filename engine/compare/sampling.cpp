@@ -140,34 +140,62 @@ void sampleEdges(const TriangleMesh& mesh, std::size_t count, std::mt19937_64& r
   }
 }
 
-// Monte Carlo on the faces: a face chosen with probability proportional to
-// its area, then a uniform point in it (square-root parametrisation).
+// Area-uniform points on the faces, stratified: the faces are laid end to
+// end by area and cut at `count` evenly spaced positions with one random
+// offset (systematic sampling), so each face gets the floor or ceiling of
+// its expected share; inside a face the point is uniform (square-root
+// parametrisation). Same density as Monte Carlo, less variance, O(F + N),
+// and the samples come out face by face, which keeps queries coherent.
 void sampleFaces(const TriangleMesh& mesh, std::size_t count, std::mt19937_64& rng,
                  SurfaceSamples& out, const Progress& progress) {
-  std::vector<double> cumulative(mesh.faces.size());
+  std::vector<double> area(mesh.faces.size());
   double total = 0.0;
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     const Vec3i& face = mesh.faces[f];
     const Vec3d a = vertexOf(mesh, face[0]);
-    total += 0.5 * (vertexOf(mesh, face[1]) - a).cross(vertexOf(mesh, face[2]) - a).norm();
-    cumulative[f] = total;
+    area[f] = 0.5 * (vertexOf(mesh, face[1]) - a).cross(vertexOf(mesh, face[2]) - a).norm();
+    total += area[f];
   }
-  if (total <= 0.0) return;
+  if (total <= 0.0 || count == 0) return;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double step = total / static_cast<double>(count);
+  double next = unit(rng) * step;  // position of the next cut along the laid-out area
+  double start = 0.0;
+  std::size_t made = 0;
   out.points.reserve(out.points.size() + count);
-  for (std::size_t i = 0; i < count; ++i) {
-    if ((i & 0xffff) == 0) progress.checkCancelled();
-    const double r = unit(rng) * total;
-    std::size_t f = static_cast<std::size_t>(
-        std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
-    f = std::min(f, cumulative.size() - 1);
+  out.vertex.reserve(out.vertex.size() + count);
+  for (std::size_t f = 0; f < mesh.faces.size() && made < count; ++f) {
+    if ((f & 0xffff) == 0) progress.checkCancelled();
+    const double end = start + area[f];
+    if (next < end) {
+      const Vec3i& face = mesh.faces[f];
+      const Vec3d a = vertexOf(mesh, face[0]), b = vertexOf(mesh, face[1]),
+                  c = vertexOf(mesh, face[2]);
+      while (next < end && made < count) {
+        const double s = std::sqrt(unit(rng));
+        const double t = unit(rng);
+        out.points.push_back((1.0 - s) * a + s * (1.0 - t) * b + s * t * c);
+        out.vertex.push_back(-1);
+        ++made;
+        next += step;
+      }
+    }
+    start = end;
+  }
+  // Rounding can leave the last cut just past the end: give it to the largest face.
+  if (made < count) {
+    const auto f =
+        static_cast<std::size_t>(std::max_element(area.begin(), area.end()) - area.begin());
     const Vec3i& face = mesh.faces[f];
-    const double s = std::sqrt(unit(rng));
-    const double t = unit(rng);
-    const Vec3d p = (1.0 - s) * vertexOf(mesh, face[0]) + s * (1.0 - t) * vertexOf(mesh, face[1]) +
-                    s * t * vertexOf(mesh, face[2]);
-    out.points.push_back(p);
-    out.vertex.push_back(-1);
+    while (made < count) {
+      const double s = std::sqrt(unit(rng));
+      const double t = unit(rng);
+      out.points.push_back((1.0 - s) * vertexOf(mesh, face[0]) +
+                           s * (1.0 - t) * vertexOf(mesh, face[1]) +
+                           s * t * vertexOf(mesh, face[2]));
+      out.vertex.push_back(-1);
+      ++made;
+    }
   }
 }
 

@@ -17,7 +17,7 @@ namespace headscan::compare {
 enum class Sampling {
   Vertex,  // mesh vertices (all, or a seeded random subset of `samples`)
   Edge,    // points on the unique edges, `samples` spread by edge length
-  Face,    // Monte Carlo points on the faces, `samples` spread by area
+  Face,    // area-uniform random points on the faces (stratified by area), `samples` of them
   Metro,   // all vertices plus `samples` points, half on edges, half on faces
 };
 
