@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
     images.push_back(syntheticFrame(m.intrinsics, i));
 
   std::vector<double> frameMs;
+  double frameCpuMs =
+      0;  // this process's CPU time in addFrame: what a loaded machine inflates less
   const auto start = Clock::now();
   {
     SessionWriter w(dir, m);
@@ -75,7 +78,9 @@ int main(int argc, char** argv) {
         w.addOdometry({s.t, i * 22, i * 27});
       }
       const auto a = Clock::now();
+      const std::clock_t c = std::clock();
       w.addFrame(t, images[static_cast<std::size_t>(i) % images.size()]);
+      frameCpuMs += (std::clock() - c) * 1000.0 / CLOCKS_PER_SEC;
       frameMs.push_back(ms(Clock::now() - a));
     }
     w.close();
@@ -102,6 +107,9 @@ int main(int argc, char** argv) {
   std::printf("addFrame ms: mean %.2f  median %.2f  p95 %.2f  max %.2f\n", totalMs / frames,
               percentile(frameMs, 0.5), percentile(frameMs, 0.95),
               *std::max_element(frameMs.begin(), frameMs.end()));
+  std::printf(
+      "addFrame CPU ms: %.2f per frame (the rest of its wall time waits for fsync or CPU)\n",
+      frameCpuMs / frames);
   std::printf("sustained write rate: %.1f frames/s (30 Hz needs 30)\n",
               frames / (totalMs / 1000.0));
   std::printf("PNG size: %.1f KiB per frame (raw %.1f KiB)\n", bytes / 1024.0 / frames,
