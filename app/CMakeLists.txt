@@ -3,6 +3,7 @@ add_subdirectory(report)
 add_executable(headscan
   cli/main.cpp
   cli/console.cpp
+  cli/verb_make_head.cpp
   cli/verb_compare.cpp
   cli/verb_session_info.cpp
 )

@@ -107,6 +107,9 @@ struct Shape {
   double nose_length = 1, nose_width = 1, eye_spacing = 1, lips = 1, ears = 1;
   double neck = 1, shoulders = 1, brow = 1;
   bool shoulders_on = true;
+  // Height of the base in model units: 0 under the chest; with the head and
+  // neck only, the neck is cut 8 to 9 cm below the chin.
+  double base_z = 0.0;
   V3 ear_centre = V3(0.075, -0.012, 0.332);
   Eigen::Matrix3d ear_frame = Eigen::Matrix3d::Identity();  // world to ear axes
   double scale = 1.0;  // reference units to metres, chin to crown calibrated
@@ -129,6 +132,7 @@ Shape makeShape(const BustParams& params) {
   s.shoulders = vary(12, 0.08);
   s.brow = vary(13, 0.25);
   s.shoulders_on = params.shoulders;
+  s.base_z = params.shoulders ? 0.0 : 0.13;
   s.ear_centre = V3(0.075 * s.cranium_width, -0.012, 0.332);
   // Turned 20 degrees out at the back, leaning back 15 degrees.
   s.ear_frame = (Eigen::AngleAxisd(-0.26, V3::UnitX()) * Eigen::AngleAxisd(0.35, V3::UnitZ()))
@@ -267,11 +271,12 @@ double referenceDistance(const Shape& s, const V3& p) {
   } else {
     d = smin(headDistance(s, p), bodyDistance(s, p), kHeadBlend);
   }
-  return std::max(d, -p.z());  // the flat base
+  return std::max(d, s.base_z - p.z());  // the flat base
 }
 
 double shapeDistance(const Shape& s, const V3& p) {
-  return s.scale * referenceDistance(s, p / s.scale);
+  // The model's base plane z = base_z is the bust frame's z = 0.
+  return s.scale * referenceDistance(s, p / s.scale + V3(0, 0, s.base_z));
 }
 
 /// Where the surface crosses the vertical line through (x, y) going down from
@@ -375,7 +380,7 @@ AxisBox boundsOf(const Shape& s) {
   AxisBox box;
   const double half = s.shoulders_on ? 0.215 * s.shoulders : 0.11;
   box.extend(s.scale * V3(-half, -0.135, 0.0));
-  box.extend(s.scale * V3(half, 0.15, 0.47));
+  box.extend(s.scale * V3(half, 0.15, 0.47 - s.base_z));
   return box;
 }
 
@@ -389,12 +394,12 @@ BustLandmarks bustLandmarks(const BustParams& params) {
   const Calibrated c = cachedCalibration(params);
   const Shape& s = c.shape;
   BustLandmarks l;
-  l.crown = s.scale * V3(0, c.crown_y, c.crown_z);
-  l.chin = s.scale * V3(0, kReferenceChinY, c.chin_z);
+  l.crown = s.scale * V3(0, c.crown_y, c.crown_z - s.base_z);
+  l.chin = s.scale * V3(0, kReferenceChinY, c.chin_z - s.base_z);
   const V3 tip(0, 0.084 + 0.029 * s.nose_length, 0.344 - 0.047 * s.nose_length);
-  l.nose_tip = s.scale * V3(0, tip.y() + 0.0105 * s.nose_width, tip.z());
-  l.right_eye = s.scale * V3(-0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340);
-  l.left_eye = s.scale * V3(0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340);
+  l.nose_tip = s.scale * V3(0, tip.y() + 0.0105 * s.nose_width, tip.z() - s.base_z);
+  l.right_eye = s.scale * V3(-0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340 - s.base_z);
+  l.left_eye = s.scale * V3(0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340 - s.base_z);
   l.head_height_m = params.head_height_m;
   return l;
 }

@@ -18,7 +18,7 @@ struct BustParams {
   double head_height_m = 0.23;  // chin to crown
   double voxel_m = 0.0015;      // meshing resolution (smaller gives more triangles)
   std::uint32_t seed = 0;       // 0 is the reference subject; others vary proportions
-  bool shoulders = true;        // false: head and neck only
+  bool shoulders = true;        // false: head and neck only, the base cut through the neck
 };
 
 /// Signed distance (metres, negative inside) of the bust at p; the mesh is

@@ -1,4 +1,7 @@
 # Command-line tests: each runs the built `headscan` (tests/support runCli).
+headscan_test(test_cli_make_head
+  SOURCES cli_make_head_test.cpp
+  DEPS headscan::engine_io nlohmann_json::nlohmann_json)
 headscan_test(test_cli_session
   SOURCES cli_session_test.cpp
   DEPS headscan::engine_session headscan::engine_io nlohmann_json::nlohmann_json)
