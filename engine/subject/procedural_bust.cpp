@@ -227,8 +227,15 @@ double headDistance(const Shape& s, const V3& p) {
   if (groupMatters(q, s.ear_centre, 0.045, d, 0.008)) {
     const V3 e = s.ear_frame * (q - s.ear_centre);
     double ear = ellipsoid(e, V3(0.009, 0.017 * ea, 0.031 * ea));
-    ear = ssub(ear, ellipsoid(e - V3(0.008, 0.002, -0.004), V3(0.0055, 0.0105 * ea, 0.018 * ea)),
+    // The lobe below, the deep concha by the ear hole, the shallower fossa above it.
+    ear =
+        smin(ear, ellipsoid(e - V3(-0.001, 0.002, -0.025 * ea), V3(0.006, 0.009 * ea, 0.009 * ea)),
+             0.006);
+    ear = ssub(ear, ellipsoid(e - V3(0.008, 0.003, -0.006 * ea), V3(0.005, 0.009 * ea, 0.011 * ea)),
                0.003);
+    ear =
+        ssub(ear, ellipsoid(e - V3(0.0085, -0.001, 0.010 * ea), V3(0.0035, 0.008 * ea, 0.010 * ea)),
+             0.003);
     d = smin(d, ear, 0.008);
   }
   return d;
@@ -252,7 +259,8 @@ double bodyDistance(const Shape& s, const V3& p) {
   double b = ellipsoid(p - V3(0, -0.012, 0.055), V3(0.165 * sw, 0.105, 0.135));
   b = smin(b, capsule(q, V3(0.035, -0.022, 0.165), V3(0.150 * sw, -0.020, 0.150), 0.042), 0.05);
   b = smin(b, sphere(q - V3(0.172 * sw, -0.015, 0.118), 0.050), 0.04);
-  b = smin(b, ellipsoid(q - V3(0.065 * sw, 0.040, 0.085), V3(0.075, 0.055, 0.060)), 0.04);
+  // (kept clear of the midline, where mirroring would crease them)
+  b = smin(b, ellipsoid(q - V3(0.072 * sw, 0.040, 0.085), V3(0.062, 0.055, 0.060)), 0.04);
   // The arms are cut off where a bust ends.
   b = ssub(b, 0.205 * sw - q.x(), 0.01);
   return smin(d, b, 0.045);
