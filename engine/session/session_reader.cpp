@@ -91,6 +91,12 @@ Session Session::open(const std::filesystem::path& dir) {
     s = SessionReaderAccess::openHeadscan(dir);
   } else if (pathExists(dir / "depth.txt")) {
     s = SessionReaderAccess::openTum(dir);
+  } else if (pathExists(dir / "frames.csv")) {
+    // The writer creates the CSV files first and the manifest last, so no
+    // frame can have been recorded here.
+    throw InputError(dir,
+                     "has frames.csv but no manifest.json: its writer stopped while creating "
+                     "the session, before recording anything");
   } else {
     throw InputError(dir,
                      "is not a session: it has neither manifest.json (headscan session) nor "

@@ -227,6 +227,10 @@ TEST(SessionBadInput, NotASessionAndFilesWhereDirectoriesBelong) {
   e = openError(root / "file.txt");
   EXPECT_TRUE(containsText(e, "file.txt: is a file, expected a session directory")) << e;
 
+  spit(root / "frames.csv", "index,timestamp_s,file\n");
+  e = openError(root);
+  EXPECT_TRUE(containsText(e, "has frames.csv but no manifest.json")) << e;
+
   const auto dir = goodSession("bad_depth_is_file");
   std::filesystem::remove_all(dir / "depth");
   spit(dir / "depth", "oops");

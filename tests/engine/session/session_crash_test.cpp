@@ -68,14 +68,7 @@ KillResult runAndKill(const std::filesystem::path& dir, int framesBeforeKill, do
   std::chrono::steady_clock::time_point imuAt{};
   std::string pending;
   char buf[256];
-  while (true) {
-    const double ran =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (static_cast<int>(r.acknowledged.size()) >= framesBeforeKill && ran >= minRunS) break;
-    if (ran > 60) break;  // never hang the suite
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n <= 0) break;  // the child died on its own: the assertions below say so
-    pending.append(buf, static_cast<std::size_t>(n));
+  const auto consume = [&] {
     std::size_t nl;
     while ((nl = pending.find('\n')) != std::string::npos) {
       const std::string line = pending.substr(0, nl);
@@ -87,10 +80,25 @@ KillResult runAndKill(const std::filesystem::path& dir, int framesBeforeKill, do
         r.acknowledged.insert(std::stoi(line.substr(2)));
       }
     }
+  };
+  while (true) {
+    const double ran =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (static_cast<int>(r.acknowledged.size()) >= framesBeforeKill && ran >= minRunS) break;
+    if (ran > 60) break;  // never hang the suite
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n <= 0) break;  // the child died on its own: the assertions below say so
+    pending.append(buf, static_cast<std::size_t>(n));
+    consume();
   }
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  // Acknowledgements the child sent before it died but we had not read yet.
+  ssize_t n;
+  while ((n = ::read(fds[0], buf, sizeof buf)) > 0)
+    pending.append(buf, static_cast<std::size_t>(n));
+  consume();
   ::close(fds[0]);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
       << "the child stopped by itself (exit status " << status << ")";
