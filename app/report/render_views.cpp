@@ -20,6 +20,8 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "app/report/compare_report.h"
@@ -150,7 +152,11 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
   bar->SetLookupTable(lut);
   bar->SetTitle("mm");
   bar->SetNumberOfLabels(6);
-  bar->SetLabelFormat("%.2f");
+  // Enough decimals for the label step (a fifth of the range).
+  const double step = (range_mm.hi - range_mm.lo) / 5.0;
+  const int digits =
+      step > 0.0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(step) + 1e-9)), 0, 6) : 2;
+  bar->SetLabelFormat(("%." + std::to_string(digits) + "f").c_str());
   bar->SetPosition(0.15, 0.1);
   bar->SetPosition2(0.7, 0.8);
   bar->SetMaximumWidthInPixels(w / 8);
@@ -175,7 +181,7 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
   vtkNew<vtkTextActor> note;
   note->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
   note->GetTextProperty()->SetFontSize(h / 50);
-  note->SetDisplayPosition(h / 40, h / 40);
+  note->SetDisplayPosition(h / 40, h - h / 40 - h / 32 - h / 50 - h / 60);
   note->SetInput(("distance of " + options.name_a + " to " + options.name_b).c_str());
   scene->AddActor2D(note);
 

@@ -67,6 +67,15 @@ ColourRange colourRange(const std::vector<float>& values, double percentile) {
   double p = magnitudes[k];
   if (!(p > 0.0)) p = *std::max_element(magnitudes.begin(), magnitudes.end());
   if (!(p > 0.0)) p = 1.0;  // identical meshes: any non-empty range shows all blue
+  // Round up to 1, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a power of ten, so a
+  // colour bar with six labels reads in round steps.
+  const double decade = std::pow(10.0, std::floor(std::log10(p)));
+  for (double m : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0}) {
+    if (m * decade >= p * (1.0 - 1e-9)) {
+      p = m * decade;
+      break;
+    }
+  }
   range.lo = negative ? -p : 0.0;
   range.hi = p;
   return range;

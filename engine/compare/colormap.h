@@ -18,7 +18,8 @@ Rgb8 distanceColour(double value, double lo, double hi);
 
 /// The colour range a report uses for `values`: [0, p] for unsigned values
 /// where p is the `percentile` (0..1) of them, so that a few outliers do not
-/// wash the map out; [-p, p] of |values| when some are negative.
+/// wash the map out; [-p, p] of |values| when some are negative. p is rounded
+/// up to a round number (1, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a power of ten).
 struct ColourRange {
   double lo = 0.0;
   double hi = 1.0;

@@ -35,7 +35,11 @@ TEST(Colormap, RangeIgnoresTheTopPercent) {
   v[999] = 100.0f;
   const ColourRange r = colourRange(v, 0.99);
   EXPECT_EQ(r.lo, 0.0);
-  EXPECT_NEAR(r.hi, 0.99, 0.01);
+  EXPECT_NEAR(r.hi, 1.0, 1e-9);  // the 99th percentile, 0.989, rounded up to a round number
+  std::vector<float> w = v;
+  for (float& x : w)
+    x *= 0.7f;  // 99th percentile 0.69: 0.8 is the next round number
+  EXPECT_NEAR(colourRange(w, 0.99).hi, 0.8, 1e-9);
   v[0] = -0.5f;
   EXPECT_NEAR(colourRange(v, 0.99).lo, -colourRange(v, 0.99).hi, 0.0);
 }

@@ -51,9 +51,11 @@ TEST(Distance, SignedDistanceIsNegativeInsideAClosedReference) {
   ASSERT_EQ(inner.vertex_distance_a.size(), icosphere(4, 1.0).vertices.size());
   // Level 4: the faces round a vertex tilt by about 1.6 degrees, so a vertex
   // is d cos(tilt) from the other sphere, 0.1% short of d.
-  for (float v : inner.vertex_distance_a) EXPECT_NEAR(v, -0.1, 2e-4);
+  for (float v : inner.vertex_distance_a)
+    EXPECT_NEAR(v, -0.1, 2e-4);
   const ComparisonResult outer = compareMeshes(icosphere(4, 1.1), icosphere(4, 1.0), p);
-  for (float v : outer.vertex_distance_a) EXPECT_NEAR(v, 0.1, 2e-4);
+  for (float v : outer.vertex_distance_a)
+    EXPECT_NEAR(v, 0.1, 2e-4);
   // An open reference has no inside: the distances stay unsigned and a warning says why.
   TriangleMesh open = icosphere(4, 1.1);
   open.faces.pop_back();
