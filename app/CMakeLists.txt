@@ -6,6 +6,7 @@ add_executable(headscan
   cli/verb_make_head.cpp
   cli/verb_compare.cpp
   cli/verb_session_info.cpp
+  cli/verb_simulate.cpp
 )
 target_include_directories(headscan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(headscan PRIVATE headscan::report headscan::engine headscan::devices CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -19,7 +19,7 @@ namespace {
 constexpr int kTile = 4;  // 4 x 4 pixels = one 16-wide packet
 
 // Keys that separate the independent draws of one pixel.
-enum Draw : std::uint64_t { kLatU = 1, kLatV, kAxial, kFlyChance, kFlyMix };
+enum Draw : std::uint64_t { kLateral = 1, kAxial = 3, kFlyChance = 5, kFlyMix = 6 };
 
 void embreeError(void* user, RTCError code, const char* message) {
   auto* last = static_cast<std::string*>(user);
@@ -116,6 +116,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
   const float cosMax =
       static_cast<float>(std::cos(nz.max_incidence_deg * 3.14159265358979323846 / 180.0));
   const std::uint64_t frameSeed = hashKey(seed, frame_key, 0xD5);
+  const float axialScale = static_cast<float>(nz.axial_scale);
   const int tilesX = (W + kTile - 1) / kTile;
   const int tilesY = (H + kTile - 1) / kTile;
 
@@ -137,9 +138,11 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
           double pu = u;
           double pv = v;
           if (nz.lateral && valid[k]) {
-            const std::uint64_t pix = static_cast<std::uint64_t>(v) * W + u;
-            pu += nz.lateral_sigma_px * normalFromKey(hashKey(frameSeed, pix, kLatU));
-            pv += nz.lateral_sigma_px * normalFromKey(hashKey(frameSeed, pix, kLatV));
+            const PixelDraws draws(frameSeed, static_cast<std::uint64_t>(v) * W + u);
+            float nu, nv;
+            draws.normalPair(kLateral, nu, nv);
+            pu += nz.lateral_sigma_px * nu;
+            pv += nz.lateral_sigma_px * nv;
           }
           const Eigen::Vector3f dc(static_cast<float>((pu - K.cx) / K.fx),
                                    static_cast<float>((pv - K.cy) / K.fy), 1.f);
@@ -180,10 +183,13 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
           out.part[i] = static_cast<std::int32_t>(rh.hit.geomID[k]);
           out.face[i] = static_cast<std::int32_t>(rh.hit.primID[k]);
           if (nz.axial) {
-            const double theta = std::acos(std::min(1.f, cosInc));
+            // kinectAxialSigmaM in float, inlined: this runs for every pixel.
             // sigma is along the ray (a range noise); the image stores z.
-            out.sigma_m[i] = static_cast<float>(
-                nz.axial_scale * kinectAxialSigmaM(z * dirLen[k], theta) / dirLen[k]);
+            const float theta = std::min(std::acos(std::min(1.f, cosInc)), 1.5697963f);
+            const float g = theta / (1.5707963f - theta);
+            const float r = z * dirLen[k];
+            const float mm = 1.5f - 0.5f * r + 0.3f * r * r + 0.1f * r * std::sqrt(r) * g * g;
+            out.sigma_m[i] = axialScale * 1e-3f * mm / dirLen[k];
           }
         }
       }
@@ -204,7 +210,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
           continue;
         }
         double z = z0;
-        const std::uint64_t pix = i;
+        const PixelDraws draws(frameSeed, i);
         if (nz.flying_pixels) {
           // The neighbour across the largest jump: a ToF pixel that straddles
           // an edge integrates both surfaces and reports a depth in between.
@@ -224,9 +230,8 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
               zn = zz;
             }
           }
-          if (best > flyT &&
-              uniformFromBits(hashKey(frameSeed, pix, kFlyChance)) < nz.flying_probability) {
-            const double a = uniformFromBits(hashKey(frameSeed, pix, kFlyMix));
+          if (best > flyT && draws.uniform(kFlyChance) < nz.flying_probability) {
+            const double a = draws.uniform(kFlyMix);
             z = z0 + a * (zn - z0);
           }
         }
@@ -246,7 +251,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
               z += std::min(nz.multipath_gain * concave, nz.multipath_max_m);
           }
         }
-        if (nz.axial) z += out.sigma_m[i] * normalFromKey(hashKey(frameSeed, pix, kAxial));
+        if (nz.axial) z += out.sigma_m[i] * draws.normal(kAxial);
         if (nz.quantise && nz.quantum_m > 0) z = std::round(z / nz.quantum_m) * nz.quantum_m;
         out.depth_m[i] = z > 0 ? static_cast<float>(z) : 0.f;
       }

@@ -35,6 +35,30 @@ inline double normalFromKey(std::uint64_t key) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
+/// Per-pixel draws: one key per pixel and frame, then cheap derived draws.
+/// Float Box-Muller (logf, sqrtf, sincosf) is accurate to float precision,
+/// far finer than any noise it feeds, and several times faster per pixel.
+struct PixelDraws {
+  std::uint64_t key;
+  explicit PixelDraws(std::uint64_t frame_key, std::uint64_t pixel)
+      : key(mix64(frame_key ^ (pixel * 0xD6E8FEB86659FD93ull))) {}
+  float uniform(std::uint64_t draw) const {
+    // 24 random bits, centred in their cell so the result is never 0 or 1.
+    return (static_cast<float>(mix64(key + draw * 0x9E3779B97F4A7C15ull) >> 40) + 0.5f) *
+           (1.0f / 16777216.0f);
+  }
+  /// Two independent standard normals from draws `draw` and `draw + 1`.
+  void normalPair(std::uint64_t draw, float& a, float& b) const {
+    const float r = std::sqrt(-2.0f * std::log(uniform(draw)));
+    const float phi = 6.2831853f * uniform(draw + 1);
+    a = r * std::cos(phi);
+    b = r * std::sin(phi);
+  }
+  float normal(std::uint64_t draw) const {
+    return std::sqrt(-2.0f * std::log(uniform(draw))) * std::cos(6.2831853f * uniform(draw + 1));
+  }
+};
+
 /// A sequential generator for the robot and IMU (one stream per purpose).
 class Rng {
  public:

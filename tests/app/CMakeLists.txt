@@ -5,3 +5,6 @@ headscan_test(test_cli_make_head
 headscan_test(test_cli_session
   SOURCES cli_session_test.cpp
   DEPS headscan::engine_session headscan::engine_io nlohmann_json::nlohmann_json)
+headscan_test(test_cli_simulate
+  SOURCES cli_simulate_test.cpp
+  DEPS headscan::engine_session nlohmann_json::nlohmann_json)

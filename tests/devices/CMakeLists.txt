@@ -1,3 +1,3 @@
 headscan_test(test_devices_sim
-  SOURCES depth_renderer_test.cpp robot_sim_test.cpp imu_sim_test.cpp
+  SOURCES depth_renderer_test.cpp robot_sim_test.cpp imu_sim_test.cpp simulator_test.cpp
   DEPS headscan::devices_sim)

@@ -1,0 +1,130 @@
+// bench_sim [--frames N] [--voxel M] [--preview DIR]
+// Prints simulated Kinect v2 frames per second for the table and seated
+// scenes with the built-in bust: one frame = ray casting 512 x 424 pixels
+// with Embree, the full noise model, and conversion to a 16-bit frame.
+// Session writing (PNG encoding, fsync) is timed separately, because it is
+// the disk's figure, not the simulator's. With --preview, writes one
+// colour-mapped depth frame of each scene (docs/images/sim-<scene>.png).
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "devices/sim/simulator.h"
+#include "engine/io/png16.h"
+#include "engine/subject/procedural_bust.h"
+
+using namespace headscan;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// CPU seconds of this process (all threads): on a shared, loaded machine the
+// wall clock measures the neighbours; CPU time / cores is what we cost.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Near is warm, far is cool; no return is black.
+void writePreview(const std::filesystem::path& file, const DepthImage& d, double zmin,
+                  double zmax) {
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(d.width()) * d.height() * 3, 0);
+  for (int v = 0; v < d.height(); ++v)
+    for (int u = 0; u < d.width(); ++u) {
+      if (d.at(u, v) == 0) continue;
+      const double s = std::clamp((d.metres(u, v) - zmin) / (zmax - zmin), 0.0, 1.0);
+      const std::size_t i = (static_cast<std::size_t>(v) * d.width() + u) * 3;
+      rgb[i] = static_cast<std::uint8_t>(255 * std::clamp(1.5 - 2.0 * s, 0.0, 1.0));
+      rgb[i + 1] =
+          static_cast<std::uint8_t>(255 * std::clamp(1.0 - 2.0 * std::abs(s - 0.35), 0.0, 1.0));
+      rgb[i + 2] = static_cast<std::uint8_t>(255 * std::clamp(2.0 * s - 0.3, 0.0, 1.0));
+    }
+  writePngRgb8(file, d.width(), d.height(), rgb);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 60;
+  double voxel = 0.0022;  // about 200k bust triangles: the benchmark scene size
+  std::filesystem::path preview;
+  bool noise = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--frames" && i + 1 < argc)
+      frames = std::max(2, std::atoi(argv[++i]));
+    else if (a == "--voxel" && i + 1 < argc)
+      voxel = std::atof(argv[++i]);
+    else if (a == "--preview" && i + 1 < argc)
+      preview = argv[++i];
+    else if (a == "--noise-off")
+      noise = false;
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_sim [--frames N] [--voxel M] [--noise-off] [--preview DIR]\n");
+      return 2;
+    }
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  std::printf("bench_sim: %d frames per scene, %u hardware threads\n", frames, cores);
+  BustParams bp;
+  bp.voxel_m = voxel;
+  const auto t0 = Clock::now();
+  const TriangleMesh bust = makeProceduralBust(bp);
+  std::printf("procedural bust: %zu triangles (voxel %.4f m) in %.2f s\n", bust.faces.size(), voxel,
+              std::chrono::duration<double>(Clock::now() - t0).count());
+  for (sim::SceneKind kind : {sim::SceneKind::Table, sim::SceneKind::Seated}) {
+    sim::SimulationOptions o;
+    o.scene = kind;
+    o.frames = frames;
+    if (!noise) o.noise = sim::KinectNoiseParams::off();
+    const auto tb = Clock::now();
+    const sim::ScanSimulation s(o, bust, bp.head_height_m, "procedural bust");
+    const double build = std::chrono::duration<double>(Clock::now() - tb).count();
+    sim::RenderBuffers buffers;
+    DepthImage depth;
+    s.renderFrame(0, buffers);  // warm-up: first-touch of the buffers
+    const auto tr = Clock::now();
+    const double c0 = cpuSeconds();
+    for (int i = 0; i < s.frameCount(); ++i) {
+      s.renderFrame(i, buffers);
+      s.renderer().toDepthImage(buffers, depth);
+    }
+    const double render = std::chrono::duration<double>(Clock::now() - tr).count();
+    const double cpu = cpuSeconds() - c0;
+    // PNG encoding of the same frames (what a session write adds, fsync aside).
+    const auto dir = std::filesystem::temp_directory_path() / "headscan-bench-sim";
+    std::filesystem::create_directories(dir);
+    Gray16Image g{depth.width(), depth.height(), depth.data};
+    const auto tp = Clock::now();
+    const int pngs = std::min(frames, 20);
+    for (int i = 0; i < pngs; ++i)
+      writePng16(dir / "f.png", g, false);
+    const double png = std::chrono::duration<double>(Clock::now() - tp).count();
+    std::filesystem::remove_all(dir);
+    std::printf(
+        "scene %-6s: %zu triangles, noise %s, setup (BVH, robot, IMU) %.2f s\n"
+        "  wall: %d frames in %.3f s = %.1f simulated frames/s (%.2f ms/frame; target >= 60)\n"
+        "  cpu:  %.2f ms/frame of CPU = %.1f frames/s on %u idle cores\n"
+        "  PNG encode (session writing, not included above): %.1f frames/s\n",
+        sim::toString(kind).c_str(), s.scene().triangleCount(), noise ? "kinect2" : "off", build,
+        s.frameCount(), render, s.frameCount() / render, 1e3 * render / s.frameCount(),
+        1e3 * cpu / s.frameCount(), s.frameCount() * cores / cpu, cores, pngs / png);
+    if (!preview.empty()) {
+      std::filesystem::create_directories(preview);
+      s.renderFrame(s.frameCount() / 8, buffers);
+      s.renderer().toDepthImage(buffers, depth);
+      const auto file = preview / ("sim-" + sim::toString(kind) + ".png");
+      writePreview(file, depth, 0.5, 3.0);
+      std::printf("preview: %s\n", file.c_str());
+    }
+  }
+  return 0;
+}
