@@ -244,6 +244,7 @@ class BinarySource {
     return true;
   }
   bool atEnd() const { return p_ >= end_; }
+  bool isText() const { return false; }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
   std::string where() const { return ""; }
 
@@ -276,6 +277,7 @@ class AsciiSource {
     // Some writers print integers as "3.0"; accept integral values.
     return parseNumber(tok, v) && v == std::floor(v);
   }
+  bool isText() const { return true; }
   bool atEnd() {
     s_.skipSpace();
     return s_.atEnd();
@@ -333,7 +335,9 @@ template <typename Source>
                            std::uint64_t item) {
   const std::string pos =
       "element '" + e.name + "' " + std::to_string(item) + " of " + std::to_string(e.count);
-  if (src.atEnd()) throw InputError(file, "truncated body: the file ends in " + pos);
+  // A binary value only fails to read at the end of the data.
+  if (src.atEnd() || !src.isText())
+    throw InputError(file, "truncated body: the file ends in " + pos);
   throw InputError(file, "unreadable value in " + pos + src.where());
 }
 
@@ -461,7 +465,10 @@ void readBody(const fs::path& file, const Header& h, Source& src, bool wantFaces
               file, "negative list length in element '" + e.name + "' " + std::to_string(item));
         const auto count = static_cast<std::uint64_t>(countValue);
         // Each list item needs at least one byte; checked before growing anything.
-        if (count > src.remaining()) failRead(file, src, e, item);
+        if (count > src.remaining())
+          throw InputError(file, "truncated body: a list of " + std::to_string(count) +
+                                     " items in element '" + e.name + "' " + std::to_string(item) +
+                                     " runs past the end of the file");
         const bool keep = static_cast<int>(pi) == indexProp;
         if (!keep) {
           for (std::uint64_t k = 0; k < count; ++k)

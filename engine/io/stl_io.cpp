@@ -52,7 +52,12 @@ class Welder {
     return it->second;
   }
   void triangle(const Vec3f& a, const Vec3f& b, const Vec3f& c) {
-    m_.faces.emplace_back(vertex(a), vertex(b), vertex(c));
+    // Sequenced on purpose: argument evaluation order is unspecified, and
+    // vertices are numbered in order of first use.
+    const int ia = vertex(a);
+    const int ib = vertex(b);
+    const int ic = vertex(c);
+    m_.faces.emplace_back(ia, ib, ic);
   }
 
  private:

@@ -51,6 +51,16 @@ inline TriangleMesh unitCube() {
   return m;
 }
 
+/// True when both meshes list the same triangles (corner positions, in order)
+/// in the same order, whatever their vertex numbering: what STL keeps.
+inline bool sameTriangles(const TriangleMesh& a, const TriangleMesh& b, float scale = 1.0f) {
+  if (a.faces.size() != b.faces.size()) return false;
+  for (std::size_t f = 0; f < a.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (a.vertices[a.faces[f][k]] != b.vertices[b.faces[f][k]] * scale) return false;
+  return true;
+}
+
 /// Expects `fn` to throw InputError whose text names `file` and contains `what`.
 inline void expectInputError(const std::function<void()>& fn, const std::filesystem::path& file,
                              const std::string& what) {
