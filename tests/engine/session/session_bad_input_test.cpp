@@ -3,6 +3,7 @@
 // field, or a warning naming the damaged part and the rest of the session.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -282,12 +283,28 @@ TEST(SessionBadInput, ManyBrokenLinesGiveAFewNamedWarningsAndACount) {
 }
 
 TEST(SessionBadInput, UnreadableManifest) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files regardless of permissions";
   const auto dir = goodSession("bad_permissions");
   std::filesystem::permissions(dir / "manifest.json", std::filesystem::perms::none);
-  const std::string e = openError(dir);
+  // Root reads any file, so the open runs in a child that drops to "nobody"
+  // when the suite runs as root. Exit 0: the expected error; 1: another
+  // outcome; 77: could not drop privileges.
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(77);
+    try {
+      Session::open(dir);
+    } catch (const InputError& e) {
+      ::_exit(containsText(e.what(), "manifest.json: cannot be opened for reading") ? 0 : 1);
+    } catch (...) {
+    }
+    ::_exit(1);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
   std::filesystem::permissions(dir / "manifest.json", std::filesystem::perms::owner_all);
-  EXPECT_TRUE(containsText(e, "manifest.json: cannot be opened for reading")) << e;
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 77) GTEST_SKIP() << "cannot drop root privileges here";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "no 'cannot be opened for reading' error for " << dir;
 }
 
 TEST(SessionBadInput, StageRecordNeedsAManifest) {
