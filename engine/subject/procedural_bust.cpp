@@ -406,8 +406,8 @@ BustLandmarks bustLandmarks(const BustParams& params) {
   l.chin = s.scale * V3(0, kReferenceChinY, c.chin_z - s.base_z);
   const V3 tip(0, 0.084 + 0.029 * s.nose_length, 0.344 - 0.047 * s.nose_length);
   l.nose_tip = s.scale * V3(0, tip.y() + 0.0105 * s.nose_width, tip.z() - s.base_z);
-  l.right_eye = s.scale * V3(-0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340 - s.base_z);
-  l.left_eye = s.scale * V3(0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340 - s.base_z);
+  l.right_eye = s.scale * V3(0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340 - s.base_z);
+  l.left_eye = s.scale * V3(-0.032 * s.eye_spacing, 0.0725 + 0.0125, 0.340 - s.base_z);
   l.head_height_m = params.head_height_m;
   return l;
 }

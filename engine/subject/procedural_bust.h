@@ -49,8 +49,9 @@ struct BustLandmarks {
   Eigen::Vector3d crown = Eigen::Vector3d::Zero();
   Eigen::Vector3d chin = Eigen::Vector3d::Zero();
   Eigen::Vector3d nose_tip = Eigen::Vector3d::Zero();
-  Eigen::Vector3d left_eye = Eigen::Vector3d::Zero();   // +x side
-  Eigen::Vector3d right_eye = Eigen::Vector3d::Zero();  // -x side
+  // Facing +y with z up, the subject's right is +x.
+  Eigen::Vector3d left_eye = Eigen::Vector3d::Zero();   // -x side
+  Eigen::Vector3d right_eye = Eigen::Vector3d::Zero();  // +x side
   double head_height_m = 0.0;
 };
 /// @throws InputError when head_height_m is not positive and finite.

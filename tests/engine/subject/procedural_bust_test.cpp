@@ -73,6 +73,7 @@ TEST(ProceduralBust, HasTheAskedChinToCrownHeight) {
   EXPECT_NEAR(l.crown.z() - l.chin.z(), 0.23, 1e-6);
   const double h = measuredHeadHeight(defaultBust(), l, 0.003);
   EXPECT_NEAR(h, 0.23, 0.02 * 0.23);
+  std::printf("measured chin to crown on the mesh: %.2f mm\n", 1000 * h);
   // The chin landmark sits on the surface and the chin column has nothing
   // below it down to the chest (it is the lowest point there).
   EXPECT_NEAR(bustSignedDistance(params, l.chin), 0.0, 1e-4);
@@ -114,8 +115,8 @@ TEST(ProceduralBust, FrameFaceAlongPlusYBaseAtZeroSymmetric) {
   EXPECT_NEAR(front.x(), 0.0, 0.004);
   EXPECT_NEAR((front.cast<double>() - l.nose_tip).norm(), 0.0, 0.006);
   // Eyes either side of the midline, above the nose tip, below the crown.
-  EXPECT_GT(l.left_eye.x(), 0.02);
-  EXPECT_LT(l.right_eye.x(), -0.02);
+  EXPECT_LT(l.left_eye.x(), -0.02);  // facing +y, z up: the subject's left is -x
+  EXPECT_GT(l.right_eye.x(), 0.02);
   EXPECT_GT(l.left_eye.z(), l.nose_tip.z());
   EXPECT_LT(l.left_eye.z(), l.crown.z());
   // Ears: the head is widest there, well beyond the eyes, on both sides.
