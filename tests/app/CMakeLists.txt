@@ -8,3 +8,6 @@ headscan_test(test_cli_session
 headscan_test(test_cli_simulate
   SOURCES cli_simulate_test.cpp
   DEPS headscan::engine_session nlohmann_json::nlohmann_json)
+headscan_test(test_cli_compare
+  SOURCES cli_compare_test.cpp
+  DEPS headscan::engine_io nlohmann_json::nlohmann_json)
