@@ -143,6 +143,9 @@ HardwarePoseEstimator::HardwarePoseEstimator(const SessionManifest& manifest,
   // session records them (simulator, or a calibration of the live board).
   Eigen::Vector3d hard_iron = Eigen::Vector3d::Zero();
   Eigen::Vector3d field_world = Eigen::Vector3d::Zero();
+  // Start orientation: the rig's, level. (Tilting it by the first
+  // accelerometer readings was measured worse: an accelerometer bias of the
+  // ADXL345's size, about 35 mg, is a 2 degree tilt, more than the floor's.)
   const Eigen::Matrix3d R0 = cameraPoseOfBase(rig_, rig_.startPose()).linear();
   if (manifest.sensor.contains("imu") && manifest.sensor["imu"].contains("mag")) {
     const auto& mag = manifest.sensor["imu"]["mag"];
@@ -192,7 +195,13 @@ std::optional<Pose> HardwarePoseEstimator::poseAt(double t_frame) const {
       const double a = a1.t > a0.t ? (t - a0.t) / (a1.t - a0.t) : 0.0;
       q = a0.q.slerp(a, a1.q);
     }
-    T.linear() = q.normalized().toRotationMatrix();
+    // The IMU's orientation, and the tripod's lever arm turned with the
+    // base as the IMU sees it tilted (on an uneven floor a 1 degree tilt moves
+    // a camera 1.2 m up by 2 cm).
+    const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+    const Eigen::Matrix3d R_base = R * rig_.T_base_camera.linear().transpose();
+    T.translation() = Eigen::Vector3d(b.x, b.y, 0.0) + R_base * rig_.T_base_camera.translation();
+    T.linear() = R;
   }
   return T;
 }

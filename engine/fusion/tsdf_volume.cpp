@@ -206,13 +206,15 @@ void TsdfVolume::raycast(const Pose& T, const PinholeF& K, const DepthMap* hint,
         float s0 = 0, s1 = 1e9f;
         if (!clipRay(og, dg, lo, hi, s0, s1)) continue;
         if (use_hint) {
+          // The surface was just integrated along this ray near the measured
+          // depth; pixels without a measurement are left out (the next
+          // frame's ICP needs the model where this frame saw it).
           const float h = (*hint)(u, v);
-          if (h > 0) {
-            const float sh = h * ray_len * inv_vs;
-            s0 = std::max(s0, sh - 2 * mu_vox);
-            s1 = std::min(s1, sh + 2 * mu_vox);
-            if (s0 >= s1) continue;
-          }
+          if (!(h > 0)) continue;
+          const float sh = h * ray_len * inv_vs;
+          s0 = std::max(s0, sh - 1.5f * mu_vox);
+          s1 = std::min(s1, sh + 1.5f * mu_vox);
+          if (s0 >= s1) continue;
         }
         float s = s0;
         float f_prev = 0, s_prev = 0;

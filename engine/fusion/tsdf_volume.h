@@ -42,10 +42,11 @@ class TsdfVolume {
   void integrate(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera);
 
   /// Raycasts the zero level set as seen by camera `K` at T_world_camera into
-  /// world-frame vertex and normal maps (resized to K; invalid = NaN). Where
-  /// `depth_hint` (same size, metres) has a value, the ray searches only
-  /// within 2 mu of it (the surface just integrated there); elsewhere it marches
-  /// the whole volume, skipping unobserved bricks. Normals are the TSDF gradient.
+  /// world-frame vertex and normal maps (resized to K; invalid = NaN). With a
+  /// `depth_hint` (same size, metres: the frame just integrated), each ray
+  /// searches only within 1.5 mu of its measured depth and pixels without one
+  /// stay invalid; without a hint every ray marches the whole volume,
+  /// skipping unobserved bricks. Normals are the TSDF gradient.
   void raycast(const Pose& T_world_camera, const PinholeF& K, const DepthMap* depth_hint,
                PointMap& vertices, PointMap& normals) const;
 

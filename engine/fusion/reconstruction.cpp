@@ -1,0 +1,259 @@
+#include "engine/fusion/reconstruction.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "engine/compare/distance.h"
+#include "engine/core/error.h"
+#include "engine/fusion/hardware_pose.h"
+
+namespace headscan::fusion {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+AxisBox volumeBox(const VolumeParams& volume) {
+  AxisBox b;
+  const Eigen::Vector3d lo = volume.origin_m;
+  b.extend(lo);
+  b.extend(lo + Eigen::Vector3d::Constant((volume.resolution - 1) * volume.voxel_size_m));
+  return b;
+}
+
+FusionParams placeVolume(const Session& session, FusionParams params, const Pose& first_pose) {
+  if (params.volume.origin_m.allFinite()) return params;
+  const SessionManifest& m = session.manifest();
+  Eigen::Vector3d centre;
+  bool placed = false;
+  if (m.scene.is_object() && m.scene.contains("look_target_m")) {
+    const auto& t = m.scene["look_target_m"];
+    if (t.is_array() && t.size() == 3 && t[0].is_number() && t[1].is_number() && t[2].is_number()) {
+      centre = {t[0].get<double>(), t[1].get<double>(), t[2].get<double>()};
+      placed = true;
+    }
+  }
+  if (!placed && m.robot.is_object() && m.robot.contains("sensor_height_m") &&
+      m.robot["sensor_height_m"].is_number()) {
+    centre = {0.0, 0.0, m.robot["sensor_height_m"].get<double>()};
+    placed = true;
+  }
+  if (!placed) {
+    // The median depth of the first readable frame's central window.
+    double depth = 1.0;
+    for (int i = 0; i < std::min(10, session.frameCount()); ++i) {
+      DepthImage d;
+      try {
+        d = session.loadDepth(i);
+      } catch (const InputError&) {
+        continue;
+      }
+      std::vector<double> ds;
+      for (int v = d.height() / 3; v < 2 * d.height() / 3; ++v)
+        for (int u = d.width() / 3; u < 2 * d.width() / 3; ++u)
+          if (d.at(u, v) > 0) ds.push_back(d.metres(u, v));
+      if (ds.size() > 100) {
+        depth = median(ds);
+        break;
+      }
+    }
+    centre = first_pose * Eigen::Vector3d(0, 0, depth);
+  }
+  params.volume.origin_m = volumeOriginForCentre(params.volume, centre);
+  return params;
+}
+
+ReconstructionResult reconstructSession(
+    const Session& session, const ReconstructionOptions& options, const Progress& progress,
+    const std::function<void(int, const FrameResult&)>& on_frame) {
+  ReconstructionResult out;
+  FusionParams params = options.params;
+  if (options.size_m || options.voxel_size_m) {
+    if (options.size_m && !(*options.size_m > 0 && *options.size_m <= 20))
+      throw InputError(std::string("--size"), "must be in (0, 20] m");
+    if (options.voxel_size_m && !(*options.voxel_size_m > 0 && *options.voxel_size_m <= 0.1))
+      throw InputError(std::string("--voxel"), "must be in (0, 0.1] m");
+    if (options.size_m && options.voxel_size_m) {
+      params.volume.voxel_size_m = *options.voxel_size_m;
+      const int n = static_cast<int>(std::ceil(*options.size_m / *options.voxel_size_m / 8.0)) * 8;
+      if (n > 1024)
+        throw InputError(std::string("--size/--voxel"),
+                         "ask for " + std::to_string(n) + " voxels a side; at most 1024");
+      params.volume.resolution = n;
+    } else if (options.size_m) {
+      params.volume.voxel_size_m = *options.size_m / params.volume.resolution;
+    } else {
+      params.volume.voxel_size_m = *options.voxel_size_m;
+    }
+    // Keep the truncation at 4 voxels, as the default.
+    params.volume.truncation_m = 4 * params.volume.voxel_size_m;
+  }
+  if (const std::string why = params.validate(); !why.empty())
+    throw InputError(std::string("reconstruction parameters"), why);
+  if (session.frameCount() == 0) throw InputError(session.directory(), "the session has no frames");
+
+  const SessionManifest& m = session.manifest();
+  HardwarePoseOptions hw_opts;
+  hw_opts.use_odometry = params.pose.use_hardware;
+  hw_opts.use_imu = params.pose.use_hardware;
+  const HardwarePoseEstimator hardware(m, session.imu(), session.odometry(), hw_opts);
+  out.used_hardware = hardware.available();
+
+  // First pose: the hardware's, else ground truth's first (so trajectories
+  // compare in the same frame), else identity.
+  Pose first = Pose::Identity();
+  if (auto hw = hardware.poseAt(session.frame(0).t))
+    first = *hw;
+  else if (auto gt = session.groundTruthPose(session.frame(0).index))
+    first = *gt;
+  params = placeVolume(session, params, first);
+  out.params = params;
+
+  KinectFusion kf(params, m.intrinsics);
+  kf.setInitialPose(first);
+  out.volume_bytes = kf.volume().memoryBytes();
+  const int frames = options.max_frames > 0 ? std::min(options.max_frames, session.frameCount())
+                                            : session.frameCount();
+  std::vector<double> total, filter, icp, integ, ray;
+  for (int i = 0; i < frames; ++i) {
+    progress.checkCancelled();
+    const FrameRecord& rec = session.frame(i);
+    FrameResult r;
+    DepthImage depth;
+    bool readable = true;
+    try {
+      depth = session.loadDepth(i);
+    } catch (const InputError& e) {
+      readable = false;
+      r.record.frame = rec.index;
+      r.record.state = TrackingState::Rejected;
+      r.record.reason = e.what();
+      r.pose = kf.initialised() ? kf.modelPose() : first;
+    }
+    if (readable) r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index);
+    out.tracking.push_back(r.record);
+    out.poses[rec.index] = r.pose;
+    if (r.record.state == TrackingState::Lost) ++out.lost_frames;
+    if (r.record.state == TrackingState::Rejected) {
+      ++out.rejected_frames;
+    } else {
+      out.timings.push_back(r.timings);
+      total.push_back(r.timings.total());
+      filter.push_back(r.timings.filter_ms);
+      icp.push_back(r.timings.icp_ms);
+      integ.push_back(r.timings.integrate_ms);
+      ray.push_back(r.timings.raycast_ms);
+    }
+    if (on_frame) on_frame(i, r);
+    progress.report(static_cast<double>(i + 1) / (frames + (options.extract_mesh ? 2 : 0)),
+                    "reconstruct");
+  }
+  out.median_ms_per_frame = median(total);
+  out.median_stage_ms = {median(filter), median(icp), median(integ), median(ray)};
+  if (options.extract_mesh) {
+    const double done = static_cast<double>(frames) / (frames + 2);
+    out.mesh = extractMesh(kf.volume(), progress.sub(done, 1.0));
+  }
+  return out;
+}
+
+double absoluteTrajectoryRmse(const std::map<int, Pose>& estimated, const Session& session,
+                              bool align) {
+  std::vector<Eigen::Vector3d> a, b;
+  for (const auto& [index, pose] : estimated) {
+    auto it = session.groundTruthPoses().find(index);
+    if (it == session.groundTruthPoses().end()) continue;
+    a.push_back(pose.translation());
+    b.push_back(it->second.translation());
+  }
+  if (a.size() < 3) return std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3Xd A(3, a.size()), B(3, b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    A.col(static_cast<Eigen::Index>(i)) = a[i];
+    B.col(static_cast<Eigen::Index>(i)) = b[i];
+  }
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  if (align) T = Eigen::umeyama(A, B, false);
+  double se = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Eigen::Vector3d p = T.block<3, 3>(0, 0) * a[i] + T.block<3, 1>(0, 3);
+    se += (p - b[i]).squaredNorm();
+  }
+  return std::sqrt(se / a.size());
+}
+
+namespace {
+
+// Faces whose three vertices pass `keep`, re-indexed.
+TriangleMesh cutMesh(const TriangleMesh& m, const std::vector<char>& keep) {
+  TriangleMesh out;
+  std::vector<int> map(m.vertices.size(), -1);
+  for (const Vec3i& f : m.faces) {
+    if (!keep[f[0]] || !keep[f[1]] || !keep[f[2]]) continue;
+    Vec3i g;
+    for (int k = 0; k < 3; ++k) {
+      int& idx = map[f[k]];
+      if (idx < 0) {
+        idx = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(m.vertices[f[k]]);
+      }
+      g[k] = idx;
+    }
+    out.faces.push_back(g);
+  }
+  return out;
+}
+
+bool inside(const AxisBox& b, const Vec3f& p) {
+  const Eigen::Vector3d q = p.cast<double>();
+  return (q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all();
+}
+
+}  // namespace
+
+SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject,
+                                const TriangleMesh& visible, const AxisBox& region, double near_m) {
+  if (reconstruction.empty()) throw InputError(std::string("reconstruction"), "the mesh is empty");
+  const compare::TriangleIndex subject_index(subject, "groundtruth/subject.ply");
+  std::vector<char> keep(reconstruction.vertices.size(), 0);
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    keep[i] = inside(region, reconstruction.vertices[i]) &&
+              subject_index.closest(reconstruction.vertices[i].cast<double>(), near_m).face >= 0;
+  const TriangleMesh near = cutMesh(reconstruction, keep);
+  // The seen surface, where the volume could hold it (1 cm inside its faces,
+  // so the volume's own border does not count as an error).
+  AxisBox inner = region;
+  inner.min += Eigen::Vector3d::Constant(0.01);
+  inner.max -= Eigen::Vector3d::Constant(0.01);
+  std::vector<char> keep_v(visible.vertices.size(), 0);
+  for (std::size_t i = 0; i < keep_v.size(); ++i)
+    keep_v[i] = inside(inner, visible.vertices[i]);
+  const TriangleMesh seen = cutMesh(visible, keep_v);
+  if (near.empty())
+    throw InputError(std::string("reconstruction"), "nothing of it lies near the subject");
+  if (seen.empty())
+    throw InputError(std::string("groundtruth/visible.ply"), "nothing of it lies in the volume");
+  compare::DistanceParams dp;
+  dp.per_vertex = false;
+  dp.sampling.method = compare::Sampling::Face;
+  dp.sampling.samples = 200000;
+  const compare::ComparisonResult c = compare::compareMeshes(near, seen, dp);
+  SurfaceAccuracy acc;
+  const auto& ab = c.a_to_b.stats;
+  const auto& ba = c.b_to_a.stats;
+  acc.samples = ab.samples + ba.samples;
+  if (acc.samples == 0) return acc;
+  acc.mean_m = (ab.mean * ab.samples + ba.mean * ba.samples) / acc.samples;
+  acc.rms_m =
+      std::sqrt((ab.rms * ab.rms * ab.samples + ba.rms * ba.rms * ba.samples) / acc.samples);
+  acc.max_m = c.hausdorff;
+  return acc;
+}
+
+}  // namespace headscan::fusion
