@@ -8,11 +8,12 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
-#include <fstream>
 #include <regex>
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/io/mesh_io.h"
+#include "engine/io/mesh_stats.h"
 #include "tests/engine/meshing/mesh_topology.h"
 #include "tests/support/test_support.h"
 
@@ -50,6 +51,13 @@ TEST(ProceduralBust, DefaultIsOneClosedManifoldOutwardPiece) {
   EXPECT_EQ(t.unused_vertices, 0u);
   EXPECT_EQ(t.components, 1u);
   EXPECT_EQ(t.euler, 2);  // no handles: a sphere's topology
+  // engine/io's statistics agree.
+  const MeshStats stats = computeMeshStats(mesh);
+  EXPECT_TRUE(stats.watertight);
+  EXPECT_EQ(stats.components, 1u);
+  EXPECT_EQ(stats.non_manifold_vertices, 0u);
+  EXPECT_EQ(stats.degenerate_faces, 0u);
+  EXPECT_NEAR(stats.volume, t.volume, 1e-6 * t.volume);
   EXPECT_GT(t.volume, 0.0);
   // A bust of this size holds several litres and has a fraction of a square metre.
   EXPECT_GT(t.volume, 0.004);
@@ -211,26 +219,6 @@ TEST(ProceduralBust, RejectsBadParameters) {
   EXPECT_THROW(makeProceduralBust(h), InputError);
 }
 
-/// Binary STL in millimetres with each facet's normal, the way printers get it.
-void writeStlMillimetres(const std::filesystem::path& file, const TriangleMesh& mesh) {
-  std::ofstream out(file, std::ios::binary);
-  char header[80] = "headscan procedural bust test";
-  out.write(header, 80);
-  const std::uint32_t n = static_cast<std::uint32_t>(mesh.faces.size());
-  out.write(reinterpret_cast<const char*>(&n), 4);
-  for (const auto& f : mesh.faces) {
-    Eigen::Vector3f p[3];
-    for (int k = 0; k < 3; ++k)
-      p[k] = mesh.vertices[f[k]] * 1000.0f;
-    const Eigen::Vector3f normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
-    out.write(reinterpret_cast<const char*>(normal.data()), 12);
-    for (int k = 0; k < 3; ++k)
-      out.write(reinterpret_cast<const char*>(p[k].data()), 12);
-    const std::uint16_t attr = 0;
-    out.write(reinterpret_cast<const char*>(&attr), 2);
-  }
-}
-
 long admeshField(const std::string& report, const std::string& label, int column = 0) {
   const std::regex re(label + R"(\s*:\s*(-?\d+)(?:\s+(-?\d+))?)");
   std::smatch m;
@@ -243,7 +231,10 @@ TEST(ProceduralBust, AdmeshFindsNothingToFix) {
     GTEST_SKIP() << "admesh not installed";
   const auto dir = test::scratchDir("bust_admesh");
   const auto stl = dir / "bust.stl";
-  writeStlMillimetres(stl, defaultBust());
+  // The way make-head writes it for a printer: binary STL in millimetres.
+  MeshWriteOptions options;
+  options.scale = 1000.0;
+  writeMesh(stl, defaultBust(), options);
   const std::string command = "admesh " + stl.string() + " 2>&1";
   std::string report;
   if (FILE* pipe = popen(command.c_str(), "r")) {
