@@ -25,6 +25,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -369,17 +370,15 @@ Calibrated calibrate(const BustParams& params) {
 
 /// Calibration costs a few thousand evaluations; callers of the per-point
 /// function evaluate many points with the same parameters, so keep the last.
-Calibrated cachedCalibration(const BustParams& params) {
+std::shared_ptr<const Calibrated> cachedCalibration(const BustParams& params) {
   static std::mutex mutex;
-  static bool valid = false;
   static BustParams last;
-  static Calibrated cached;
+  static std::shared_ptr<const Calibrated> cached;
   std::lock_guard<std::mutex> lock(mutex);
-  if (!valid || last.head_height_m != params.head_height_m || last.seed != params.seed ||
+  if (!cached || last.head_height_m != params.head_height_m || last.seed != params.seed ||
       last.shoulders != params.shoulders) {
-    cached = calibrate(params);
+    cached = std::make_shared<const Calibrated>(calibrate(params));
     last = params;
-    valid = true;
   }
   return cached;
 }
@@ -395,11 +394,12 @@ AxisBox boundsOf(const Shape& s) {
 }  // namespace
 
 double bustSignedDistance(const BustParams& params, const Eigen::Vector3d& p) {
-  return shapeDistance(cachedCalibration(params).shape, p);
+  return shapeDistance(cachedCalibration(params)->shape, p);
 }
 
 BustLandmarks bustLandmarks(const BustParams& params) {
-  const Calibrated c = cachedCalibration(params);
+  const auto calibrated = cachedCalibration(params);
+  const Calibrated& c = *calibrated;
   const Shape& s = c.shape;
   BustLandmarks l;
   l.crown = s.scale * V3(0, c.crown_y, c.crown_z - s.base_z);
@@ -413,14 +413,14 @@ BustLandmarks bustLandmarks(const BustParams& params) {
 }
 
 AxisBox bustBounds(const BustParams& params) {
-  return boundsOf(cachedCalibration(params).shape);
+  return boundsOf(cachedCalibration(params)->shape);
 }
 
 TriangleMesh makeProceduralBust(const BustParams& params, const Progress& progress) {
   if (!(params.voxel_m > 0.0) || !std::isfinite(params.voxel_m))
     throw InputError(std::string("bust parameters"), "voxel_m must be positive and finite");
-  const Calibrated c = cachedCalibration(params);
-  const Shape& s = c.shape;
+  const auto calibrated = cachedCalibration(params);
+  const Shape& s = calibrated->shape;
   const double voxel = params.voxel_m;
   const AxisBox box = boundsOf(s);
   // Three samples of margin round the box; z starts below the base so the
@@ -432,7 +432,8 @@ TriangleMesh makeProceduralBust(const BustParams& params, const Progress& progre
   for (int a = 0; a < 3; ++a)
     dims[a] = (dims[a] + 2) / 4 * 4 + 1;
   const double samples = double(dims.x()) * dims.y() * dims.z();
-  if (samples > 6e8)
+  // Values, marching cubes' planes and the mesh: about 6 bytes a sample.
+  if (samples > 2.5e8)
     throw InputError(std::string("bust parameters"),
                      "voxel_m " + std::to_string(voxel) + " is too fine for this size (" +
                          std::to_string(static_cast<long long>(samples)) + " samples)");
