@@ -3,6 +3,8 @@ add_subdirectory(report)
 add_executable(headscan
   cli/main.cpp
   cli/console.cpp
+  cli/verb_mesh_info.cpp
+  cli/verb_convert.cpp
   cli/verb_make_head.cpp
   cli/verb_compare.cpp
   cli/verb_session_info.cpp

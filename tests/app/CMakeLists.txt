@@ -11,3 +11,6 @@ headscan_test(test_cli_simulate
 headscan_test(test_cli_compare
   SOURCES cli_compare_test.cpp
   DEPS headscan::engine_io nlohmann_json::nlohmann_json)
+headscan_test(test_cli_mesh
+  SOURCES cli_mesh_test.cpp
+  DEPS headscan::engine_io nlohmann_json::nlohmann_json)
