@@ -8,6 +8,7 @@ add_executable(headscan
   cli/verb_make_head.cpp
   cli/verb_compare.cpp
   cli/verb_session_info.cpp
+  cli/verb_reconstruct.cpp
   cli/verb_simulate.cpp
 )
 target_include_directories(headscan PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,211 @@
+// headscan reconstruct SESSION --out MESH: KinectFusion with the IMU and
+// odometry pose over a session; writes the mesh, the estimated poses and the
+// per-frame tracking status into the session, and (with ground truth) the
+// trajectory and surface errors. The work is engine/fusion; this file maps
+// options and prints.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "app/cli/verb.h"
+#include "engine/core/error.h"
+#include "engine/fusion/reconstruction.h"
+#include "engine/io/mesh_io.h"
+#include "engine/session/session.h"
+
+namespace headscan::cli {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// Forwards progress to the console with the live frame rate in the stage
+// name (refreshed once a second), and the console's cancel flag back.
+class RateProgress final : public ProgressSink {
+ public:
+  explicit RateProgress(Console& console) : console_(console) {}
+  void setRate(std::string rate) { rate_ = std::move(rate); }
+  void report(double fraction, std::string_view stage) override {
+    console_.report(fraction,
+                    rate_.empty() ? std::string(stage) : std::string(stage) + " (" + rate_ + ")");
+  }
+  bool cancelled() const override { return console_.cancelled(); }
+
+ private:
+  Console& console_;
+  std::string rate_;
+};
+
+class ReconstructVerb : public Verb {
+ public:
+  std::string name() const override { return "reconstruct"; }
+  std::string summary() const override {
+    return "Fuse a session's depth frames into a mesh (KinectFusion with IMU and odometry poses)";
+  }
+  void configure(CLI::App& command) override {
+    command.add_option("SESSION", session_, "Session directory (or a TUM RGB-D sequence)")
+        ->required();
+    command.add_option("--out", out_, "Mesh file to write (.ply, .stl, .obj, .off)")->required();
+    command
+        .add_option("--pose-weights", weights_,
+                    "ICP and hardware weights of the pose blend (the paper: 0.8,0.2)")
+        ->default_val("0.8,0.2");
+    command
+        .add_option("--blend", blend_,
+                    "absolute (blend the poses, the paper) or relative (blend the motions)")
+        ->default_val("absolute");
+    command.add_flag("--no-imu", no_imu_,
+                     "Ignore the IMU and odometry: camera tracking by ICP alone");
+    command.add_option("--voxel", voxel_, "Voxel size, metres (default 0.002)");
+    command.add_option("--size", size_, "Side of the cubic volume, metres (default 0.512)");
+    command.add_option("--frames", frames_, "Use only the first N frames (default: all)");
+  }
+
+  int run(Console& console) override {
+    const Session session = Session::open(session_);
+    for (const std::string& w : session.warnings())
+      console.warn(w);
+    fusion::ReconstructionOptions o;
+    // Parameters recorded by an earlier run are the base; options override.
+    const SessionManifest& m = session.manifest();
+    if (m.stages.is_object() && m.stages.contains("reconstruct") &&
+        m.stages["reconstruct"].contains("params")) {
+      o.params = fusion::FusionParams::fromJson(m.stages["reconstruct"]["params"],
+                                                (session.directory() / "manifest.json").string());
+      o.params.volume.origin_m.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    parseWeights(o.params);
+    if (blend_ == "absolute")
+      o.params.pose.mode = fusion::BlendMode::Absolute;
+    else if (blend_ == "relative")
+      o.params.pose.mode = fusion::BlendMode::Relative;
+    else
+      throw InputError(std::string("--blend"), "must be absolute or relative, not " + blend_);
+    o.params.pose.use_hardware = !no_imu_;
+    if (voxel_ > 0) o.voxel_size_m = voxel_;
+    if (size_ > 0) o.size_m = size_;
+    if (voxel_ < 0 || size_ < 0 || frames_ < 0)
+      throw InputError(std::string("--voxel/--size/--frames"), "must not be negative");
+    o.max_frames = frames_;
+
+    const auto start = std::chrono::steady_clock::now();
+    auto last = start;
+    int last_frame = 0;
+    RateProgress progress(console);
+    const auto on_frame = [&](int i, const fusion::FrameResult&) {
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      if (dt >= 1.0) {
+        progress.setRate(fixed((i - last_frame) / dt, 1) + " frames/s");
+        last = now;
+        last_frame = i;
+      }
+    };
+    const fusion::ReconstructionResult r =
+        fusion::reconstructSession(session, o, Progress(&progress), on_frame);
+    console.finishProgress();
+    if (r.mesh.empty())
+      throw InputError(session.directory(),
+                       "the reconstruction is empty: no frame was fused inside the volume");
+    writeMesh(out_, r.mesh);
+
+    writeEstimatedPoses(session.directory(), r.poses);
+    writeTrackingRecords(session.directory(), r.tracking);
+
+    nlohmann::json result;
+    result["frames"] = r.tracking.size();
+    result["median_ms_per_frame"] = r.median_ms_per_frame;
+    result["median_stage_ms"] = {{"filter", r.median_stage_ms.filter_ms},
+                                 {"icp", r.median_stage_ms.icp_ms},
+                                 {"integrate", r.median_stage_ms.integrate_ms},
+                                 {"raycast", r.median_stage_ms.raycast_ms}};
+    result["tracking_lost_frames"] = r.lost_frames;
+    result["rejected_frames"] = r.rejected_frames;
+    result["used_hardware_pose"] = r.used_hardware;
+    result["mesh"] = out_;
+    result["vertices"] = r.mesh.vertices.size();
+    result["triangles"] = r.mesh.faces.size();
+    result["volume_mb"] = static_cast<double>(r.volume_bytes) / 1e6;
+    result["wall_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (session.hasGroundTruth()) {
+      // Simulated and robot sessions share the ground truth's world frame (the
+      // hardware pose starts there); TUM's is aligned as its tools do.
+      const double ate = fusion::absoluteTrajectoryRmse(r.poses, session, session.isTum());
+      if (std::isfinite(ate)) result["ate_rmse_m"] = ate;
+    }
+    if (std::filesystem::is_regular_file(session.groundTruthSubjectMesh()) &&
+        std::filesystem::is_regular_file(session.groundTruthVisibleMesh())) {
+      const TriangleMesh subject = readMesh(session.groundTruthSubjectMesh());
+      const TriangleMesh visible = readMesh(session.groundTruthVisibleMesh());
+      const fusion::SurfaceAccuracy acc =
+          fusion::surfaceAccuracy(r.mesh, subject, visible, fusion::volumeBox(r.params.volume));
+      result["accuracy_mm"] = {
+          {"mean", acc.mean_m * 1000}, {"rms", acc.rms_m * 1000}, {"max", acc.max_m * 1000}};
+    }
+    nlohmann::json record = result;
+    record["params"] = r.params.toJson();
+    writeStageRecord(session.directory(), "reconstruct", record);
+
+    console.result(result);
+    if (!console.json()) {
+      console.text("mesh: " + out_ + " (" + std::to_string(r.mesh.faces.size()) + " triangles)");
+      console.text("frames: " + std::to_string(r.tracking.size()) + ", median " +
+                   fixed(r.median_ms_per_frame, 1) + " ms/frame (filter " +
+                   fixed(r.median_stage_ms.filter_ms, 1) + ", icp " +
+                   fixed(r.median_stage_ms.icp_ms, 1) + ", integrate " +
+                   fixed(r.median_stage_ms.integrate_ms, 1) + ", raycast " +
+                   fixed(r.median_stage_ms.raycast_ms, 1) + ")");
+      console.text("tracking lost: " + std::to_string(r.lost_frames) +
+                   " frames, rejected: " + std::to_string(r.rejected_frames));
+      if (result.contains("ate_rmse_m"))
+        console.text("trajectory error (ATE RMSE): " +
+                     fixed(result["ate_rmse_m"].get<double>() * 1000, 2) + " mm");
+      if (result.contains("accuracy_mm"))
+        console.text("surface error vs ground truth: mean " +
+                     fixed(result["accuracy_mm"]["mean"].get<double>(), 2) + " mm, RMS " +
+                     fixed(result["accuracy_mm"]["rms"].get<double>(), 2) + " mm, max " +
+                     fixed(result["accuracy_mm"]["max"].get<double>(), 2) + " mm");
+    }
+    return 0;
+  }
+
+ private:
+  void parseWeights(fusion::FusionParams& p) const {
+    std::istringstream in(weights_);
+    double a = -1, b = -1;
+    char comma = 0;
+    in >> a >> comma >> b;
+    if (!in || comma != ',' || !(a >= 0) || !(b >= 0) || !(a + b > 0) || !std::isfinite(a) ||
+        !std::isfinite(b))
+      throw InputError(std::string("--pose-weights"),
+                       "expected two non-negative weights like 0.8,0.2, got '" + weights_ + "'");
+    p.pose.icp_weight = a;
+    p.pose.hardware_weight = b;
+  }
+
+  std::string session_;
+  std::string out_;
+  std::string weights_ = "0.8,0.2";
+  std::string blend_ = "absolute";
+  bool no_imu_ = false;
+  double voxel_ = 0;
+  double size_ = 0;
+  int frames_ = 0;
+};
+
+}  // namespace
+
+HEADSCAN_REGISTER_VERB(ReconstructVerb);
+
+}  // namespace headscan::cli
