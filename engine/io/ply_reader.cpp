@@ -492,6 +492,9 @@ void readBody(const fs::path& file, const Header& h, Source& src, bool wantFaces
         // A strip: every index after the first two closes a triangle with the
         // two before it; odd triangles are flipped so that all keep the
         // strip's orientation. -1 starts a new strip.
+        // At most count - 2 triangles; count is bounded by the file size above.
+        // Reserving avoids regrowing a 3 MB array (page faults are slow here).
+        m.faces.reserve(m.faces.size() + count);
         int a = -1, b = -1;
         std::uint64_t inStrip = 0;
         for (std::uint64_t k = 0; k < count; ++k) {
