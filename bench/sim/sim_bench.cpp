@@ -32,19 +32,37 @@ double cpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Near is warm, far is cool; no return is black.
+// Depth as colour (near warm, far cool, on a log scale so the subject's
+// metre and the walls' three metres both get a range of hues), shaded by
+// the surface normal estimated from the depth image (3-pixel stencil, to
+// see through the noise) so the face's relief
+// shows; no return is black.
 void writePreview(const std::filesystem::path& file, const DepthImage& d, double zmin,
                   double zmax) {
+  const CameraIntrinsics& K = d.intrinsics;
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(d.width()) * d.height() * 3, 0);
-  for (int v = 0; v < d.height(); ++v)
-    for (int u = 0; u < d.width(); ++u) {
+  const Eigen::Vector3d light = Eigen::Vector3d(-0.4, -0.5, -1.0).normalized();
+  for (int v = 3; v + 3 < d.height(); ++v)
+    for (int u = 3; u + 3 < d.width(); ++u) {
       if (d.at(u, v) == 0) continue;
-      const double s = std::clamp((d.metres(u, v) - zmin) / (zmax - zmin), 0.0, 1.0);
+      const double z = d.metres(u, v);
+      const double s = std::clamp(std::log(z / zmin) / std::log(zmax / zmin), 0.0, 1.0);
+      double shade = 0.75;
+      if (d.at(u + 3, v) && d.at(u - 3, v) && d.at(u, v + 3) && d.at(u, v - 3)) {
+        const Eigen::Vector3d px =
+            K.unproject(u + 3, v, d.metres(u + 3, v)) - K.unproject(u - 3, v, d.metres(u - 3, v));
+        const Eigen::Vector3d py =
+            K.unproject(u, v + 3, d.metres(u, v + 3)) - K.unproject(u, v - 3, d.metres(u, v - 3));
+        const Eigen::Vector3d n = px.cross(py).normalized();
+        if (n.allFinite()) shade = 0.5 + 0.5 * std::max(0.0, n.dot(light));
+      }
+      const double r = std::clamp(1.6 - 2.0 * s, 0.0, 1.0);
+      const double g = std::clamp(1.2 - 2.2 * std::abs(s - 0.45), 0.0, 1.0);
+      const double b = std::clamp(2.0 * s - 0.4, 0.0, 1.0);
       const std::size_t i = (static_cast<std::size_t>(v) * d.width() + u) * 3;
-      rgb[i] = static_cast<std::uint8_t>(255 * std::clamp(1.5 - 2.0 * s, 0.0, 1.0));
-      rgb[i + 1] =
-          static_cast<std::uint8_t>(255 * std::clamp(1.0 - 2.0 * std::abs(s - 0.35), 0.0, 1.0));
-      rgb[i + 2] = static_cast<std::uint8_t>(255 * std::clamp(2.0 * s - 0.3, 0.0, 1.0));
+      rgb[i] = static_cast<std::uint8_t>(255 * shade * r);
+      rgb[i + 1] = static_cast<std::uint8_t>(255 * shade * g);
+      rgb[i + 2] = static_cast<std::uint8_t>(255 * shade * b);
     }
   writePngRgb8(file, d.width(), d.height(), rgb);
 }
@@ -122,7 +140,7 @@ int main(int argc, char** argv) {
       s.renderFrame(s.frameCount() / 8, buffers);
       s.renderer().toDepthImage(buffers, depth);
       const auto file = preview / ("sim-" + sim::toString(kind) + ".png");
-      writePreview(file, depth, 0.5, 3.0);
+      writePreview(file, depth, 0.6, 4.0);
       std::printf("preview: %s\n", file.c_str());
     }
   }

@@ -40,13 +40,13 @@ struct RobotParams {
   double kp = 0.6;                // PID gains on wheel speed error (command in rad/s units)
   double ki = 4.0;
   double kd = 0.0;
-  double motor_tau_s = 0.08;                     // first-order motor response
-  double motor_noise_radps = 0.05;               // std of wheel speed disturbance per sqrt(s)
-  double slip_mean = 0.01;                       // fraction of rim speed lost on the floor
-  double slip_sigma = 0.004;                     // per-wheel slip fluctuation (std)
-  double slip_corr_s = 0.5;                      // its correlation time
-  double circle_radius_m = 1.0;                  // design radius (sets the start position)
-  double start_angle_rad = -1.5707963267948966;  // robot starts at (0, -R): in front of the face
+  double motor_tau_s = 0.08;                    // first-order motor response
+  double motor_noise_radps = 0.05;              // std of wheel speed disturbance per sqrt(s)
+  double slip_mean = 0.01;                      // fraction of rim speed lost on the floor
+  double slip_sigma = 0.004;                    // per-wheel slip fluctuation (std)
+  double slip_corr_s = 0.5;                     // its correlation time
+  double circle_radius_m = 1.0;                 // design radius (sets the start position)
+  double start_angle_rad = 1.5707963267948966;  // starts at (0, R): facing the face (+y)
   FloorParams floor;
 
   nlohmann::json toJson() const;

@@ -122,10 +122,14 @@ void addChair(Scene& s, const std::string& name, double cx, double cy, double se
 }
 
 void addRoom(Scene& s) {
-  // Floor 6 x 6 m; walls at x = -2.4 and y = 2.6 (inside the 4.5 m range).
+  // A closed room 4.8 x 5.2 x 2.6 m, so every view has a background inside
+  // the 4.5 m range, as in a real lab.
   addPart(s, "floor", makeQuad({-3, -3, 0}, {6, 0, 0}, {0, 6, 0}));
+  addPart(s, "ceiling", makeQuad({-3, -3, 2.6}, {0, 6, 0}, {6, 0, 0}));
   addPart(s, "wall-west", makeQuad({-2.4, -3, 0}, {0, 6, 0}, {0, 0, 2.6}));
+  addPart(s, "wall-east", makeQuad({2.4, -3, 0}, {0, 0, 2.6}, {0, 6, 0}));
   addPart(s, "wall-north", makeQuad({-3, 2.6, 0}, {0, 0, 2.6}, {6, 0, 0}));
+  addPart(s, "wall-south", makeQuad({-3, -2.6, 0}, {6, 0, 0}, {0, 0, 2.6}));
   addPart(s, "boxes", [] {
     TriangleMesh m = makeBox({1.55, -1.2, 0}, {1.95, -0.8, 0.45});
     m.append(makeBox({1.6, -1.15, 0.45}, {1.85, -0.9, 0.7}));

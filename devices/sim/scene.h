@@ -3,7 +3,7 @@
 // coordinates (z up, metres, the subject's neck axis on x = y = 0, the face
 // looking along +y):
 //  - table:  a head model standing on a table (top 1.2 x 0.8 m at 0.75 m) in a
-//            room with a floor, two walls and clutter (a chair, boxes) within 2 m;
+//            room (floor, four walls, ceiling) with clutter (a chair, boxes) within 2 m;
 //  - seated: a person on a chair: the bust on a torso with thighs and shins,
 //            head top at 1.25 m, no table.
 // The robot circles at 1 m round the axis, so all clutter stands outside
