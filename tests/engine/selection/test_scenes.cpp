@@ -113,12 +113,17 @@ LabelledScene makeSeatedScene(const TriangleMesh& bust) {
   return s;
 }
 
-const TriangleMesh& testBust() {
-  static const TriangleMesh bust = [] {
-    BustParams p;
-    p.voxel_m = 0.003;
-    return makeProceduralBust(p);
+const BustParams& testBustParams() {
+  static const BustParams p = [] {
+    BustParams b;
+    b.voxel_m = 0.003;
+    return b;
   }();
+  return p;
+}
+
+const TriangleMesh& testBust() {
+  static const TriangleMesh bust = makeProceduralBust(testBustParams());
   return bust;
 }
 

@@ -11,6 +11,10 @@
 #include "engine/core/camera.h"
 #include "engine/core/mesh.h"
 
+namespace headscan {
+struct BustParams;
+}
+
 namespace headscan::test {
 
 struct LabelledScene {
@@ -38,6 +42,8 @@ LabelledScene makeTableScene(const TriangleMesh& bust);
 LabelledScene makeSeatedScene(const TriangleMesh& bust);
 /// The procedural bust at a coarse resolution (fast enough for tests).
 const TriangleMesh& testBust();
+/// The parameters testBust() was made with.
+const BustParams& testBustParams();
 
 /// Area of the faces of `label` (or of every label but 0 when label < 0)
 /// whose centroid lies above `min_z`, restricted to faces flagged in `keep`
