@@ -17,8 +17,9 @@ namespace fs = std::filesystem;
 TriangleMesh readPly(const fs::path& file, const std::string& bytes, MeshReadReport* report);
 PointCloud readPlyPointCloud(const fs::path& file, const std::string& bytes,
                              MeshReadReport* report);
-/// From the header only: true when no face or tristrips element has a non-zero count.
-bool plyIsPointCloud(const fs::path& file, const std::string& bytes);
+/// From the header only (`head` may be just the file's first bytes): true
+/// when no face or tristrips element has a non-zero count.
+bool plyIsPointCloud(const fs::path& file, const std::string& head);
 std::string writePly(const TriangleMesh& mesh, const MeshWriteOptions& options);
 std::string writePlyPointCloud(const PointCloud& cloud, const MeshWriteOptions& options);
 

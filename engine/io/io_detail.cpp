@@ -31,7 +31,7 @@ std::string errnoText(int err) {
 
 }  // namespace
 
-std::string readFileBytes(const fs::path& file) {
+std::string readFileBytes(const fs::path& file, std::size_t maxBytes) {
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
@@ -47,7 +47,7 @@ std::string readFileBytes(const fs::path& file) {
   if (::fstat(in.fd, &info) != 0) throw InputError(file, "cannot read (" + errnoText(errno) + ")");
   if (info.st_size == 0) throw InputError(file, "empty file");
 
-  std::string bytes(static_cast<std::size_t>(info.st_size), '\0');
+  std::string bytes(std::min(static_cast<std::size_t>(info.st_size), maxBytes), '\0');
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::read(in.fd, bytes.data() + done, bytes.size() - done);

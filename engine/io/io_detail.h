@@ -17,8 +17,9 @@ namespace fs = std::filesystem;
 
 /// The whole file in memory. Throws InputError naming the file when it does
 /// not exist, is a directory or another non-regular file, cannot be opened
-/// (permission) or read, or is empty.
-std::string readFileBytes(const fs::path& file);
+/// (permission) or read, or is empty. `maxBytes` reads only the start
+/// (enough for a header).
+std::string readFileBytes(const fs::path& file, std::size_t maxBytes = SIZE_MAX);
 
 /// Lower-case extension without the dot ("ply").
 std::string lowerExtension(const fs::path& file);

@@ -60,7 +60,8 @@ bool isPointCloudFile(const fs::path& file) {
   if (ext == "pcd") return true;
   if (ext != "ply") return false;
   try {
-    return plyIsPointCloud(file, readFileBytes(file));
+    // A PLY header is a few hundred bytes; 64 KiB covers any with long comments.
+    return plyIsPointCloud(file, readFileBytes(file, 64 * 1024));
   } catch (const InputError&) {
     return false;  // readMesh will say what is wrong with it
   }

@@ -106,7 +106,7 @@ std::vector<std::string_view> splitBlank(std::string_view line) {
 // happens to start with "ply" from being scanned to its end line by line.
 constexpr std::size_t kMaxHeaderBytes = 1 << 20;
 
-Header parseHeader(const fs::path& file, const std::string& bytes) {
+Header parseHeader(const fs::path& file, const std::string& bytes, bool checkSizes = true) {
   if (bytes.size() < 3 || bytes.compare(0, 3, "ply") != 0 ||
       (bytes.size() > 3 && !isSpace(bytes[3])))
     throw InputError(file, "not a PLY file (it does not start with 'ply')");
@@ -128,8 +128,9 @@ Header parseHeader(const fs::path& file, const std::string& bytes) {
       // nothing to read
     } else if (tok[0] == "end_header") {
       if (stop == std::string::npos) {
-        if (!h.elements.empty() && std::any_of(h.elements.begin(), h.elements.end(),
-                                               [](const Element& e) { return e.count > 0; }))
+        if (checkSizes && !h.elements.empty() &&
+            std::any_of(h.elements.begin(), h.elements.end(),
+                        [](const Element& e) { return e.count > 0; }))
           throw InputError(file, "truncated body (the file ends after the header)");
         h.bodyOffset = bytes.size();
       } else {
@@ -181,6 +182,7 @@ Header parseHeader(const fs::path& file, const std::string& bytes) {
   }
   if (!haveFormat) throw InputError(file, "no 'format' line in the PLY header");
 
+  if (!checkSizes) return h;
   // Check the declared counts against the bytes that follow before anything
   // is allocated: a corrupt count must not reserve gigabytes.
   const auto body = static_cast<long double>(bytes.size() - h.bodyOffset);
@@ -575,8 +577,8 @@ PointCloud readPlyPointCloud(const fs::path& file, const std::string& bytes,
   return cloud;
 }
 
-bool plyIsPointCloud(const fs::path& file, const std::string& bytes) {
-  const Header h = parseHeader(file, bytes);
+bool plyIsPointCloud(const fs::path& file, const std::string& head) {
+  const Header h = parseHeader(file, head, false);
   for (const Element& e : h.elements)
     if ((e.name == "face" || e.name == "tristrips") && e.count > 0) return false;
   return true;
