@@ -195,13 +195,11 @@ std::optional<Pose> HardwarePoseEstimator::poseAt(double t_frame) const {
       const double a = a1.t > a0.t ? (t - a0.t) / (a1.t - a0.t) : 0.0;
       q = a0.q.slerp(a, a1.q);
     }
-    // The IMU's orientation, and the tripod's lever arm turned with the
-    // base as the IMU sees it tilted (on an uneven floor a 1 degree tilt moves
-    // a camera 1.2 m up by 2 cm).
-    const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-    const Eigen::Matrix3d R_base = R * rig_.T_base_camera.linear().transpose();
-    T.translation() = Eigen::Vector3d(b.x, b.y, 0.0) + R_base * rig_.T_base_camera.translation();
-    T.linear() = R;
+    // The IMU gives the orientation; the position stays the flat-floor
+    // lever arm of the odometry: turning the 1.2 m tripod by the IMU's tilt
+    // was measured worse (an accelerometer bias of ~35 mg is 2 degrees, more
+    // than the floor's tilt).
+    T.linear() = q.normalized().toRotationMatrix();
   }
   return T;
 }

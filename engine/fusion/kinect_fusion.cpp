@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "engine/core/error.h"
@@ -13,6 +14,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 }  // namespace
@@ -101,6 +108,7 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
     return out;
   }
 
+  const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
   depthToMetres(depth, raw_);
   bilateralFilter(raw_, params_.filter, pyramid_.depth[0]);
@@ -178,6 +186,7 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
   // After a loss the frame's depth says nothing about where the model is.
   volume_.raycast(pose, camera_, integrate ? &raw_ : nullptr, model_vertices_, model_normals_);
   out.timings.raycast_ms = msSince(t0);
+  out.timings.cpu_ms = processCpuMs() - cpu0;
   model_pose_ = pose;
   have_model_ = true;
 

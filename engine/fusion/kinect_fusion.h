@@ -27,6 +27,10 @@ struct StageTimings {
   double icp_ms = 0;
   double integrate_ms = 0;
   double raycast_ms = 0;
+  /// Processor time of the whole frame summed over all threads (ms): on a
+  /// shared, loaded machine this is what the frame costs; with N idle
+  /// cores the wall time is at least cpu_ms / N.
+  double cpu_ms = 0;
   double total() const { return filter_ms + icp_ms + integrate_ms + raycast_ms; }
 };
 

@@ -120,7 +120,7 @@ ReconstructionResult reconstructSession(
   out.volume_bytes = kf.volume().memoryBytes();
   const int frames = options.max_frames > 0 ? std::min(options.max_frames, session.frameCount())
                                             : session.frameCount();
-  std::vector<double> total, filter, icp, integ, ray;
+  std::vector<double> total, filter, icp, integ, ray, cpu;
   for (int i = 0; i < frames; ++i) {
     progress.checkCancelled();
     const FrameRecord& rec = session.frame(i);
@@ -149,13 +149,14 @@ ReconstructionResult reconstructSession(
       icp.push_back(r.timings.icp_ms);
       integ.push_back(r.timings.integrate_ms);
       ray.push_back(r.timings.raycast_ms);
+      cpu.push_back(r.timings.cpu_ms);
     }
     if (on_frame) on_frame(i, r);
     progress.report(static_cast<double>(i + 1) / (frames + (options.extract_mesh ? 2 : 0)),
                     "reconstruct");
   }
   out.median_ms_per_frame = median(total);
-  out.median_stage_ms = {median(filter), median(icp), median(integ), median(ray)};
+  out.median_stage_ms = {median(filter), median(icp), median(integ), median(ray), median(cpu)};
   if (options.extract_mesh) {
     const double done = static_cast<double>(frames) / (frames + 2);
     out.mesh = extractMesh(kf.volume(), progress.sub(done, 1.0));
