@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const fs::path scratch = fs::path(HEADSCAN_BENCH_BUILD_DIR) / "bench_fusion";
+    const fs::path scratch = fs::path(HEADSCAN_BENCH_BUILD_DIR) / "bench_fusion_data";
     fs::create_directories(scratch);
     if (session_dir.empty()) {
       session_dir = (scratch / ("table_bust_" + std::to_string(frames))).string();
@@ -277,38 +277,14 @@ int main(int argc, char** argv) {
     base.max_frames = n;
     fusion::VolumeParams placed;
     rows.push_back(runOurs("headscan, 0.8/0.2 blend (default)", s, base, &placed));
-    {
-      fusion::ReconstructionOptions o = base;
-      o.params.pose.use_hardware = false;
-      rows.push_back(runOurs("headscan, ICP only", s, o));
-    }
-    {
-      fusion::ReconstructionOptions o = base;
-      o.params.pose.icp_weight = 0;
-      o.params.pose.hardware_weight = 1;
-      rows.push_back(runOurs("headscan, hardware only", s, o));
-    }
-    {
-      fusion::ReconstructionOptions o = base;
-      o.params.pose.mode = fusion::BlendMode::Relative;
-      rows.push_back(runOurs("headscan, 0.8/0.2 relative blend", s, o));
-    }
-    // The peers start where we start and fuse into the same volume.
-    Pose first = Pose::Identity();
-    if (auto gt = s.groundTruthPose(s.frame(0).index)) first = *gt;
-    if (peers == "all" || peers == "opencv") rows.push_back(runOpenCv(s, placed, first, n));
-    if (peers == "all" || peers == "open3d")
-      rows.push_back(runOpen3d(s, fs::path(HEADSCAN_BENCH_SOURCE_DIR) / "open3d_peer.py", placed,
-                               first, std::min(n, open3d_frames), scratch));
-
     std::printf("session %s, %d frames of %d x %d, volume %d^3 x %.1f mm\n", session_dir.c_str(), n,
                 s.manifest().intrinsics.width, s.manifest().intrinsics.height, placed.resolution,
                 placed.voxel_size_m * 1000);
     std::printf(
-        "| run | ms/frame | filter | ICP | integrate | raycast | lost | ATE mm | mean mm | RMS mm "
-        "| max mm |\n");
+        "| run | ms/frame | CPU ms/frame | filter | ICP | integrate | raycast | lost | ATE mm | "
+        "mean mm | RMS mm | max mm |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const Row& r : rows) {
+    const auto emit = [&](const Row& r) {
       std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.name.c_str(),
                   f1(r.ms).c_str(), f1(r.cpu).c_str(), f1(r.filter).c_str(), f1(r.icp).c_str(),
                   f1(r.integrate).c_str(), f1(r.raycast).c_str(),
@@ -316,7 +292,46 @@ int main(int argc, char** argv) {
                   r.have_acc ? f2(r.acc.mean_m * 1000).c_str() : "-",
                   r.have_acc ? f2(r.acc.rms_m * 1000).c_str() : "-",
                   r.have_acc ? f2(r.acc.max_m * 1000).c_str() : "-");
+      std::fflush(stdout);
+    };
+    emit(rows.back());
+    {
+      fusion::ReconstructionOptions o = base;
+      o.params.pose.use_hardware = false;
+      {
+        rows.push_back(runOurs("headscan, ICP only", s, o));
+        emit(rows.back());
+      }
     }
+    {
+      fusion::ReconstructionOptions o = base;
+      o.params.pose.icp_weight = 0;
+      o.params.pose.hardware_weight = 1;
+      {
+        rows.push_back(runOurs("headscan, hardware only", s, o));
+        emit(rows.back());
+      }
+    }
+    {
+      fusion::ReconstructionOptions o = base;
+      o.params.pose.mode = fusion::BlendMode::Relative;
+      {
+        rows.push_back(runOurs("headscan, 0.8/0.2 relative blend", s, o));
+        emit(rows.back());
+      }
+    }
+    // The peers start where we start and fuse into the same volume.
+    Pose first = Pose::Identity();
+    if (auto gt = s.groundTruthPose(s.frame(0).index)) first = *gt;
+    if (peers == "all" || peers == "opencv") {
+      rows.push_back(runOpenCv(s, placed, first, n));
+      emit(rows.back());
+    }
+    if (peers == "all" || peers == "open3d")
+      rows.push_back(runOpen3d(s, fs::path(HEADSCAN_BENCH_SOURCE_DIR) / "open3d_peer.py", placed,
+                               first, std::min(n, open3d_frames), scratch));
+    if (peers == "all" || peers == "open3d") emit(rows.back());
+
     for (const Row& r : rows)
       if (!r.note.empty()) std::printf("note (%s): %s\n", r.name.c_str(), r.note.c_str());
     return 0;
