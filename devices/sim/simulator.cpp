@@ -1,6 +1,8 @@
 #include "devices/sim/simulator.h"
 
 #include <cmath>
+#include <functional>
+#include <future>
 #include <sstream>
 
 #include "devices/sim/random.h"
@@ -145,21 +147,44 @@ SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::fi
   std::size_t nextImu = 0, nextOdo = 0;
   const TriangleMesh& subject = sim.scene().subject();
   std::vector<std::uint8_t> seen(subject.faces.size(), 0);
-  SimulatedKinect camera(sim);
   const int n = sim.frameCount();
-  while (auto frame = camera.next()) {
-    progress.checkCancelled();
-    // Samples up to the frame's time first, as a live recorder interleaves them.
-    while (nextImu < imu.size() && imu[nextImu].t <= frame->t)
-      writer.addImu(imu[nextImu++]);
-    while (nextOdo < odo.size() && odo[nextOdo].t <= frame->t)
-      writer.addOdometry(odo[nextOdo++]);
-    const int index = writer.addFrame(frame->t, frame->depth);
-    writer.addGroundTruthPose(index, *frame->ground_truth);
-    const RenderBuffers& b = camera.lastBuffers();
-    for (std::size_t i = 0; i < b.part.size(); ++i)
-      if (b.part[i] == 0 && b.face[i] >= 0) seen[static_cast<std::size_t>(b.face[i])] = 1;
-    progress.report(static_cast<double>(frame->index + 1) / n, "simulate");
+  // Two slots: frame i+1 is rendered (on the TBB threads) while frame i is
+  // encoded and made durable here, so the disk and the ray caster overlap.
+  struct Slot {
+    RenderBuffers buffers;
+    DepthImage depth;
+  };
+  Slot slots[2];
+  auto render = [&sim](int i, Slot& slot) {
+    sim.renderFrame(i, slot.buffers);
+    sim.renderer().toDepthImage(slot.buffers, slot.depth);
+  };
+  std::future<void> pending;
+  if (n > 0) pending = std::async(std::launch::async, render, 0, std::ref(slots[0]));
+  for (int i = 0; i < n; ++i) {
+    pending.get();  // rethrows a render failure
+    Slot& slot = slots[i % 2];
+    if (i + 1 < n)
+      pending = std::async(std::launch::async, render, i + 1, std::ref(slots[(i + 1) % 2]));
+    try {
+      progress.checkCancelled();
+      const double t = sim.frameTime(i);
+      // Samples up to the frame's time first, as a live recorder interleaves them.
+      while (nextImu < imu.size() && imu[nextImu].t <= t)
+        writer.addImu(imu[nextImu++]);
+      while (nextOdo < odo.size() && odo[nextOdo].t <= t)
+        writer.addOdometry(odo[nextOdo++]);
+      const int index = writer.addFrame(t, slot.depth);
+      writer.addGroundTruthPose(index, sim.cameraPose(t));
+      const RenderBuffers& b = slot.buffers;
+      for (std::size_t k = 0; k < b.part.size(); ++k)
+        if (b.part[k] == 0 && b.face[k] >= 0) seen[static_cast<std::size_t>(b.face[k])] = 1;
+      progress.report(static_cast<double>(i + 1) / n, "simulate");
+    } catch (...) {
+      // Never leave the renderer writing into a slot that is going away.
+      if (pending.valid()) pending.wait();
+      throw;
+    }
   }
   while (nextImu < imu.size())
     writer.addImu(imu[nextImu++]);

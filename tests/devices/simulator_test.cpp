@@ -166,6 +166,31 @@ TEST(Simulator, SessionHoldsFramesSamplesAndGroundTruth) {
   EXPECT_EQ(sum.visible_triangles, visible.faces.size());
 }
 
+TEST(Simulator, IsADepthSource) {
+  SimulationOptions o;
+  o.frames = 3;
+  o.duration_s = 2.0;
+  const ScanSimulation sim(o, smallSubject(), 0.2, "test");
+  SimulatedKinect camera(sim);
+  DepthSource& source = camera;
+  EXPECT_EQ(source.frameCount(), 3);
+  EXPECT_EQ(source.frameRate(), 30.0);
+  EXPECT_EQ(source.unitsPerMetre(), 1000.0);
+  EXPECT_EQ(source.intrinsics().width, 512);
+  EXPECT_EQ(source.serial(), "sim-table-seed1");
+  int count = 0;
+  while (auto f = source.next()) {
+    EXPECT_EQ(f->index, count);
+    EXPECT_DOUBLE_EQ(f->t, sim.frameTime(count));
+    ASSERT_TRUE(f->ground_truth.has_value());
+    EXPECT_LT(translationDistanceBetween(*f->ground_truth, sim.cameraPose(f->t)), 1e-12);
+    EXPECT_EQ(f->depth.data.size(), 512u * 424u);
+    ++count;
+  }
+  EXPECT_EQ(count, 3);
+  EXPECT_FALSE(source.next().has_value());
+}
+
 TEST(Simulator, SameSeedSameBytes) {
   SimulationOptions o;
   o.frames = 3;
