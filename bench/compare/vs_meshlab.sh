@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# Side by side: `headscan compare` and meshlabserver's "Hausdorff Distance"
+# filter on the same pairs with the same sampling, and the time each took.
+#
+#   bench/compare/vs_meshlab.sh [BUILD_DIR] [WORK_DIR]
+#
+# BUILD_DIR holds app/headscan and bench/compare/compare_make_pairs (default
+# build). WORK_DIR receives the derived meshes (default: a fresh temp dir);
+# none of them is committed. Real data comes from HEADSCAN_DATA_DIR (default
+# ../shared/data beside the checkout). Runs itself under xvfb-run when there
+# is no display (meshlabserver needs one). Env: REPEAT (timing runs, best
+# kept; default 3), BIG_SAMPLES (the timing run's sample count, default 1000000).
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+if [[ -z "${DISPLAY:-}" ]]; then
+  exec xvfb-run -a -s "-screen 0 1280x1024x24" "$0" "$@"
+fi
+build="$(cd "${1:-$root/build}" && pwd)"
+work="${2:-$(mktemp -d /tmp/headscan-vs-meshlab.XXXXXX)}"
+mkdir -p "$work"
+data="${HEADSCAN_DATA_DIR:-$root/../shared/data}"
+headscan="$build/app/headscan"
+pairs="$build/bench/compare/compare_make_pairs"
+for tool in "$headscan" "$pairs"; do
+  [[ -x "$tool" ]] || { echo "vs_meshlab: $tool is not built (ninja -C $build headscan compare_make_pairs)" >&2; exit 1; }
+done
+command -v meshlabserver >/dev/null || { echo "vs_meshlab: meshlabserver not found (apt install meshlab)" >&2; exit 1; }
+nefertiti="$data/heads/nefertiti-nefertitihack-lowres.obj"
+[[ -f "$nefertiti" ]] || { echo "vs_meshlab: $nefertiti is missing (HEADSCAN_DATA_DIR?)" >&2; exit 1; }
+
+echo "# derived meshes in $work" >&2
+cd "$work"
+"$pairs" convert "$nefertiti" nefertiti.ply                        # MeshLab reads PLY (it asserts on some OBJ)
+"$pairs" noisy nefertiti.ply nefertiti_noisy.ply 0.5 1              # sigma 0.5 mm along the normals
+"$pairs" decimate nefertiti.ply nefertiti_decimated.ply 8           # vertex clustering, 8 mm cells
+"$pairs" sphere sphere_r100.ply 100 6                               # radius 100 mm, 40,962 vertices
+"$pairs" sphere sphere_r102.ply 102 6
+list=(
+  "nefertiti noisy vs nefertiti|nefertiti_noisy.ply|nefertiti.ply"
+  "nefertiti decimated vs nefertiti|nefertiti_decimated.ply|nefertiti.ply"
+  "nefertiti vs decimated|nefertiti.ply|nefertiti_decimated.ply"
+  "sphere r100 vs r102|sphere_r100.ply|sphere_r102.ply"
+  "sphere r102 vs r100|sphere_r102.ply|sphere_r100.ply"
+)
+if "$headscan" make-head -q --mm --out bust.ply >/dev/null 2>&1; then
+  "$pairs" smooth bust.ply bust_smoothed.ply 10
+  list+=("bust smoothed vs bust|bust_smoothed.ply|bust.ply" "bust vs smoothed|bust.ply|bust_smoothed.ply")
+else
+  echo "# headscan make-head is not available in this build: the procedural bust pair is skipped" >&2
+fi
+
+# The MeshLab filter script: SampledMesh = layer 0 (A), TargetMesh = layer 1 (B).
+mlx() {  # vert|face COUNT FILE
+  local vert=false face=false
+  [[ "$1" == vert ]] && vert=true
+  [[ "$1" == face ]] && face=true
+  cat >"$3" <<MLX
+<!DOCTYPE FilterScript>
+<FilterScript>
+ <filter name="Hausdorff Distance">
+  <Param type="RichMesh" value="0" name="SampledMesh"/>
+  <Param type="RichMesh" value="1" name="TargetMesh"/>
+  <Param type="RichBool" value="false" name="SaveSample"/>
+  <Param type="RichBool" value="$vert" name="SampleVert"/>
+  <Param type="RichBool" value="false" name="SampleEdge"/>
+  <Param type="RichBool" value="false" name="SampleFauxEdge"/>
+  <Param type="RichBool" value="$face" name="SampleFace"/>
+  <Param type="RichInt" value="$2" name="SampleNum"/>
+  <Param type="RichAbsPerc" value="1e+09" min="0" max="1e+09" name="MaxDist"/>
+ </filter>
+</FilterScript>
+MLX
+}
+
+now() { date +%s.%N; }
+repeat="${REPEAT:-3}"
+big="${BIG_SAMPLES:-1000000}"
+results="$work/results.tsv"
+: >"$results"
+
+run_pair() {  # LABEL A B SAMPLING COUNT REPEAT
+  local label="$1" a="$2" b="$3" sampling="$4" count="$5" reps="$6"
+  local ml="meshlab_${sampling}_${count}.mlx" best_ml=1e9 best_hs=1e9 t0 t1 mlout hsout
+  mlx "$sampling" "$count" "$ml"
+  for ((i = 0; i < reps; i++)); do
+    t0=$(now); mlout=$(meshlabserver -i "$a" "$b" -s "$ml" 2>&1); t1=$(now)
+    best_ml=$(python3 -c "print(min($best_ml, $t1 - $t0))")
+    local hs_sampling=vertex; [[ "$sampling" == face ]] && hs_sampling=face
+    t0=$(now)
+    hsout=$("$headscan" compare "$a" "$b" --one-way --sampling "$hs_sampling" --samples "$count" --units mm --json -q)
+    t1=$(now)
+    best_hs=$(python3 -c "print(min($best_hs, $t1 - $t0))")
+  done
+  python3 - "$label" "$sampling" "$best_ml" "$best_hs" "$mlout" "$hsout" >>"$results" <<'PY'
+import json, re, sys
+label, sampling, t_ml, t_hs, ml, hs = sys.argv[1:]
+m = re.search(r"Sampled (\d+) pts.*?min : ([-\d.e+]+)\s+max ([-\d.e+]+)\s+mean : ([-\d.e+]+)\s+RMS : ([-\d.e+]+)", ml, re.S)
+if not m:
+    sys.exit("meshlabserver printed no Hausdorff figures:\n" + ml[-2000:])
+n_ml, mn, mx, mean, rms = int(m.group(1)), *map(float, m.groups()[1:])
+d = re.search(r"Values w.r.t. BBox Diag \(([\d.e+]+)\)", ml)
+j = json.loads(hs)["a_to_b"]
+print("\t".join(map(str, [label, sampling, n_ml, mean, rms, mx, j["samples"], j["mean"], j["rms"], j["max"],
+                          float(d.group(1)) if d else 0.0, json.loads(hs)["bbox_diagonal"], t_ml, t_hs])))
+PY
+}
+
+for entry in "${list[@]}"; do
+  IFS='|' read -r label a b <<<"$entry"
+  n=$(python3 -c "import sys; print(open(sys.argv[1],'rb').read(400).split(b'element vertex ')[1].split(b'\n')[0].decode())" "$a")
+  echo "# $label: vertex sampling, $n samples" >&2
+  run_pair "$label" "$a" "$b" vert "$n" 1
+done
+echo "# timing: face sampling, $big samples, best of $repeat" >&2
+run_pair "nefertiti noisy vs nefertiti" nefertiti_noisy.ply nefertiti.ply face "$big" "$repeat"
+
+python3 - "$results" <<'PY'
+import sys
+rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
+def rel(a, b):
+    a, b = float(a), float(b)
+    return 0.0 if a == b else 100.0 * abs(a - b) / max(abs(a), abs(b))
+print("| pair | sampling | samples (MeshLab / ours) | mean MeshLab / ours (mm) | RMS MeshLab / ours (mm) | max MeshLab / ours (mm) | largest difference | diagonal MeshLab / ours (mm) | time MeshLab / ours (s) | speed-up |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+worst = 0.0
+for r in rows:
+    label, sampling, n_ml, mean_ml, rms_ml, max_ml, n_hs, mean_hs, rms_hs, max_hs, diag_ml, diag_hs, t_ml, t_hs = r
+    diff = max(rel(mean_ml, mean_hs), rel(rms_ml, rms_hs), rel(max_ml, max_hs))
+    if sampling == "vert":
+        worst = max(worst, diff)
+    f = lambda x: f"{float(x):.6f}"
+    print(f"| {label} | {sampling} | {n_ml} / {n_hs} | {f(mean_ml)} / {f(mean_hs)} | {f(rms_ml)} / {f(rms_hs)} | "
+          f"{f(max_ml)} / {f(max_hs)} | {diff:.4f}% | {float(diag_ml):.3f} / {float(diag_hs):.3f} | "
+          f"{float(t_ml):.2f} / {float(t_hs):.2f} | {float(t_ml) / float(t_hs):.1f}x |")
+print(f"\nlargest difference with vertex sampling: {worst:.4f}% (target: under 1%)")
+print("times: wall clock of the whole command (start, reading both meshes, sampling, distances), best of the runs")
+PY
