@@ -14,3 +14,6 @@ headscan_test(test_cli_compare
 headscan_test(test_cli_mesh
   SOURCES cli_mesh_test.cpp
   DEPS headscan::engine_io nlohmann_json::nlohmann_json)
+headscan_test(test_cli_print
+  SOURCES cli_print_test.cpp ../engine/print/loopback_server.cpp
+  DEPS headscan::engine_session headscan::engine_io headscan_test_scenes nlohmann_json::nlohmann_json Threads::Threads)
