@@ -45,6 +45,7 @@ struct TriangleIndex::Impl {
   std::vector<Vec3d>
       edge_pseudo;  // per primitive, 3 edges (01, 12, 20): sum of adjacent face normals
   std::size_t degenerate = 0;
+  bool sides = false;
   bool closed = false;
 
   ~Impl() {
@@ -87,53 +88,64 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name)
+TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name, bool sides)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.degenerate = validateMesh(mesh, name);
+  m.sides = sides;
   m.vertices.resize(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
     m.vertices[i] = mesh.vertices[i].cast<double>();
 
   m.faces.reserve(mesh.faces.size() - m.degenerate);
   m.original_face.reserve(mesh.faces.size() - m.degenerate);
-  m.vertex_pseudo.assign(m.vertices.size(), Vec3d::Zero());
-  std::unordered_map<std::uint64_t, std::pair<Vec3d, int>> edges;
-  edges.reserve(mesh.faces.size() * 2);
+  m.face_normals.reserve(mesh.faces.size() - m.degenerate);
   for (std::size_t fi = 0; fi < mesh.faces.size(); ++fi) {
     const Vec3i& f = mesh.faces[fi];
-    const Vec3d& a = m.vertices[f[0]];
-    const Vec3d& b = m.vertices[f[1]];
-    const Vec3d& c = m.vertices[f[2]];
-    const Vec3d cross = (b - a).cross(c - a);
+    const Vec3d cross =
+        (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
     if (cross.squaredNorm() == 0.0) continue;
-    const Vec3d n = cross.normalized();
     m.faces.push_back(f);
     m.original_face.push_back(static_cast<int>(fi));
-    m.face_normals.push_back(n);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3d& v = m.vertices[f[k]];
-      const Vec3d e1 = (m.vertices[f[(k + 1) % 3]] - v).normalized();
-      const Vec3d e2 = (m.vertices[f[(k + 2) % 3]] - v).normalized();
-      const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
-      m.vertex_pseudo[f[k]] += angle * n;
-      auto& edge = edges[edgeKey(f[k], f[(k + 1) % 3])];
-      edge.first += n;
-      edge.second += 1;
-    }
+    m.face_normals.push_back(cross.normalized());
   }
-  m.closed = !edges.empty();
-  for (const auto& [key, value] : edges) {
-    if (value.second != 2) {
-      m.closed = false;
-      break;
+  if (sides) {
+    // Angle-weighted vertex normals and per-edge sums of the two face normals
+    // (Baerentzen and Aanaes); edges matched by sorting, not hashing, for speed.
+    m.vertex_pseudo.assign(m.vertices.size(), Vec3d::Zero());
+    struct EdgeUse {
+      std::uint64_t key;
+      std::uint32_t slot;  // 3 * primitive + local edge
+      bool operator<(const EdgeUse& o) const {
+        return key < o.key || (key == o.key && slot < o.slot);
+      }
+    };
+    std::vector<EdgeUse> uses;
+    uses.reserve(m.faces.size() * 3);
+    for (std::size_t p = 0; p < m.faces.size(); ++p) {
+      const Vec3i& f = m.faces[p];
+      const Vec3d& n = m.face_normals[p];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3d& v = m.vertices[f[k]];
+        const Vec3d e1 = (m.vertices[f[(k + 1) % 3]] - v).normalized();
+        const Vec3d e2 = (m.vertices[f[(k + 2) % 3]] - v).normalized();
+        m.vertex_pseudo[f[k]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
+        uses.push_back({edgeKey(f[k], f[(k + 1) % 3]), static_cast<std::uint32_t>(3 * p + k)});
+      }
     }
-  }
-  m.edge_pseudo.resize(m.faces.size() * 3);
-  for (std::size_t p = 0; p < m.faces.size(); ++p) {
-    const Vec3i& f = m.faces[p];
-    for (int k = 0; k < 3; ++k)
-      m.edge_pseudo[3 * p + k] = edges[edgeKey(f[k], f[(k + 1) % 3])].first;
+    std::sort(uses.begin(), uses.end());
+    m.edge_pseudo.assign(m.faces.size() * 3, Vec3d::Zero());
+    m.closed = !uses.empty();
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      Vec3d sum = Vec3d::Zero();
+      while (j < uses.size() && uses[j].key == uses[i].key)
+        sum += m.face_normals[uses[j++].slot / 3];
+      if (j - i != 2) m.closed = false;
+      for (std::size_t k = i; k < j; ++k)
+        m.edge_pseudo[uses[k].slot] = sum;
+      i = j;
+    }
   }
 
   m.device = rtcNewDevice(nullptr);
@@ -141,7 +153,7 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name)
     throw std::runtime_error("Embree: cannot create a device (error " +
                              std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
   m.scene = rtcNewScene(m.device);
-  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_MEDIUM);
   RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
@@ -210,6 +222,7 @@ TriangleIndex::Hit TriangleIndex::closest(const Vec3d& p, double max_distance, d
   hit.distance = std::sqrt(state.best_d2);
   hit.face = m.original_face[prim];
   hit.normal = m.face_normals[prim];
+  if (!m.sides) return hit;
   const Vec3i& f = m.faces[prim];
   Vec3d pseudo;
   switch (state.best_feature) {
@@ -391,7 +404,7 @@ ComparisonResult compareMeshes(const TriangleMesh& a, const TriangleMesh& b,
   const double share = params.both_directions ? 0.5 : 1.0;
   {
     const Progress step = progress.sub(0.0, share);
-    TriangleIndex index_b(b, "B");
+    TriangleIndex index_b(b, "B", params.signed_distance);
     const SurfaceSamples samples = sampleSurface(a, params.sampling, step.sub(0.0, 0.1));
     result.a_to_b =
         sampleDistances(samples.points, index_b, params.max_distance, params.histogram_bins,

@@ -29,8 +29,11 @@ class TriangleIndex {
   /// cannot be the only closest feature: their edges belong to neighbours or
   /// they are points/segments a scan does not care about; they are counted).
   /// The index copies what it needs; `mesh` may go away afterwards.
+  /// `sides`: also prepare inside/outside answers (Hit::side) and closed();
+  /// costs extra time and memory, so only signed distances ask for it.
   /// @throws InputError (source `name`) when validateMesh rejects the mesh.
-  TriangleIndex(const TriangleMesh& mesh, const std::string& name = "mesh");
+  explicit TriangleIndex(const TriangleMesh& mesh, const std::string& name = "mesh",
+                         bool sides = false);
   ~TriangleIndex();
   TriangleIndex(const TriangleIndex&) = delete;
   TriangleIndex& operator=(const TriangleIndex&) = delete;
@@ -42,7 +45,7 @@ class TriangleIndex {
     int face = -1;  // -1 when nothing within max_distance
     /// +1 outside, -1 inside, judged with the angle-weighted pseudo-normal of
     /// the closest feature (Baerentzen and Aanaes 2005); meaningful only for
-    /// a closed, consistently oriented mesh.
+    /// a closed, consistently oriented mesh built with `sides`; +1 otherwise.
     int side = 1;
   };
 
@@ -54,8 +57,10 @@ class TriangleIndex {
               double bound = std::numeric_limits<double>::infinity()) const;
 
   std::size_t degenerateFaces() const;
-  /// True when every edge is shared by exactly two faces (so "inside" exists).
+  /// True when every edge is shared by exactly two faces (so "inside" exists);
+  /// known only for an index built with `sides` (false otherwise).
   bool closed() const;
+  bool hasSides() const;
 
   /// Opaque (defined in distance.cpp); public only so the BVH callback can see it.
   struct Impl;
