@@ -125,6 +125,7 @@ class ReconstructVerb : public Verb {
     nlohmann::json result;
     result["frames"] = r.tracking.size();
     result["median_ms_per_frame"] = r.median_ms_per_frame;
+    result["median_cpu_ms_per_frame"] = r.median_stage_ms.cpu_ms;
     result["median_stage_ms"] = {{"filter", r.median_stage_ms.filter_ms},
                                  {"icp", r.median_stage_ms.icp_ms},
                                  {"integrate", r.median_stage_ms.integrate_ms},
@@ -165,7 +166,8 @@ class ReconstructVerb : public Verb {
                    fixed(r.median_stage_ms.filter_ms, 1) + ", icp " +
                    fixed(r.median_stage_ms.icp_ms, 1) + ", integrate " +
                    fixed(r.median_stage_ms.integrate_ms, 1) + ", raycast " +
-                   fixed(r.median_stage_ms.raycast_ms, 1) + ")");
+                   fixed(r.median_stage_ms.raycast_ms, 1) + "), " +
+                   fixed(r.median_stage_ms.cpu_ms, 1) + " ms of processor time");
       console.text("tracking lost: " + std::to_string(r.lost_frames) +
                    " frames, rejected: " + std::to_string(r.rejected_frames));
       if (result.contains("ate_rmse_m"))
