@@ -17,3 +17,6 @@ add_executable(headscan
 target_include_directories(headscan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(headscan PRIVATE headscan::report headscan::engine headscan::devices CLI11::CLI11 nlohmann_json::nlohmann_json)
 headscan_set_warnings(headscan)
+if(HEADSCAN_BUILD_GUI)
+  add_subdirectory(studio)
+endif()

@@ -1,0 +1,379 @@
+// The main window end to end: opening real scans, layers and their undo,
+// saving and reopening, measuring, standard views, cancelling a long task,
+// settings (printer keys never shown), recent files, drag and drop, the
+// language menu; screenshots at 1920x1080 and 1280x800 in English and French.
+
+#include <QAction>
+#include <QDialog>
+#include <QDragEnterEvent>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLineEdit>
+#include <QMimeData>
+#include <QSet>
+#include <QTableWidget>
+#include <QThread>
+#include <QTimer>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QUrl>
+#include <cmath>
+
+#include "engine/core/error.h"
+#include "engine/io/mesh_io.h"
+#include "tests/widgets/gui_test.h"
+#include "widgets/document.h"
+#include "widgets/layer_panel.h"
+#include "widgets/log_widget.h"
+#include "widgets/main_window.h"
+#include "widgets/properties_panel.h"
+#include "widgets/studio_settings.h"
+#include "widgets/task_runner.h"
+#include "widgets/translations.h"
+#include "widgets/undo_commands.h"
+#include "widgets/view3d.h"
+
+using namespace headscan;
+using namespace headscan::studio;
+
+namespace {
+QString dataFile(const char* rel) {
+  return QString::fromStdString((test::dataDir() / rel).string());
+}
+
+/// Fraction of pixels that differ between two images of the same size.
+double imageDifference(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return 1.0;
+  std::size_t diff = 0;
+  for (int y = 0; y < a.height(); y += 2)
+    for (int x = 0; x < a.width(); x += 2)
+      if (a.pixel(x, y) != b.pixel(x, y)) ++diff;
+  return double(diff) / (double(a.width() / 2) * (a.height() / 2));
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private:
+  std::unique_ptr<MainWindow> w_;
+  QString scratch_;
+
+  Document* doc() { return w_->document(); }
+
+ private slots:
+  void initTestCase() {
+    scratch_ = QString::fromStdString(test::scratchDir("studio-main-window").string());
+    installLanguage(QStringLiteral("en"));
+    QElapsedTimer timer;
+    timer.start();
+    w_ = std::make_unique<MainWindow>(
+        std::make_unique<StudioSettings>(scratch_ + QStringLiteral("/settings.ini")));
+    w_->resize(1920, 1080);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    qInfo("studio window shown in %lld ms", static_cast<long long>(timer.elapsed()));
+  }
+
+  void cleanupTestCase() { w_.reset(); }
+
+  void opensARealScanAsALayer() {
+    const QString file = dataFile("heads/max-planck.obj");
+    QVERIFY(w_->openPath(file));
+    QVERIFY(w_->tasks()->busy());
+    QVERIFY(test::waitIdle(w_->tasks()));
+    QCOMPARE(doc()->count(), 1);
+    const Layer& l = doc()->at(0);
+    QVERIFY(l.mesh);
+    QCOMPARE(l.mesh->faces.size(), std::size_t(19996));
+    QCOMPARE(l.kind, LayerKind::Mesh);
+    QCOMPARE(doc()->currentLayer(), l.id);
+    QCOMPARE(w_->layerPanel()->tree()->topLevelItemCount(), 1);
+    QCOMPARE(w_->layerPanel()->tree()->topLevelItem(0)->text(0), QStringLiteral("max-planck"));
+    QSignalSpy stats(w_->propertiesPanel(), &PropertiesPanel::statsReady);
+    QVERIFY(stats.wait(20000) ||
+            !w_->propertiesPanel()->value(QStringLiteral("components")).isEmpty());
+    QCOMPARE(w_->propertiesPanel()->value(QStringLiteral("faces")), QLocale().toString(19996));
+    QVERIFY(!w_->propertiesPanel()->value(QStringLiteral("watertight")).isEmpty());
+    QCOMPARE(w_->settings()->recentFiles().value(0), QDir::cleanPath(file));
+    QCOMPARE(w_->view()->actorCount(), 1);
+  }
+
+  void badFileIsReportedNotCrashed() {
+    const QString bad = scratch_ + QStringLiteral("/broken.ply");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float "
+        "x\nend_header\n\x01\x02");
+    f.close();
+    QSignalSpy failed(w_->tasks(), &TaskRunner::failed);
+    QVERIFY(w_->openPath(bad));
+    QVERIFY(test::waitIdle(w_->tasks()));
+    QCOMPARE(failed.count(), 1);
+    QVERIFY2(failed.at(0).at(1).toString().contains(QStringLiteral("broken.ply")),
+             qPrintable(failed.at(0).at(1).toString()));
+    QCOMPARE(doc()->count(), 1);
+    QVERIFY(!w_->openPath(scratch_ + QStringLiteral("/notes.txt")));  // not a mesh format
+  }
+
+  void visibilityColourRenameAndDeleteUndo() {
+    const int id = doc()->at(0).id;
+    QUndoStack* undo = doc()->undoStack();
+    // Visibility through the layer panel's check box, as a user clicks it.
+    QTreeWidgetItem* item = w_->layerPanel()->tree()->topLevelItem(0);
+    item->setCheckState(0, Qt::Unchecked);
+    QVERIFY(!doc()->find(id)->visible);
+    undo->undo();
+    QVERIFY(doc()->find(id)->visible);
+    QCOMPARE(w_->layerPanel()->tree()->topLevelItem(0)->checkState(0), Qt::Checked);
+    undo->redo();
+    QVERIFY(!doc()->find(id)->visible);
+    undo->undo();
+
+    const QColor before = doc()->find(id)->colour;
+    undo->push(new SetColourCommand(doc(), id, QColor(200, 40, 40)));
+    undo->push(
+        new SetColourCommand(doc(), id, QColor(40, 200, 40)));  // merges with the previous pick
+    QCOMPARE(doc()->find(id)->colour, QColor(40, 200, 40));
+    undo->undo();
+    QCOMPARE(doc()->find(id)->colour, before);
+
+    w_->layerPanel()->tree()->topLevelItem(0)->setText(0, QStringLiteral("Planck"));
+    QCOMPARE(doc()->find(id)->name, QStringLiteral("Planck"));
+    undo->undo();
+    QCOMPARE(doc()->find(id)->name, QStringLiteral("max-planck"));
+
+    const auto mesh = doc()->find(id)->mesh;
+    doc()->setCurrentLayer(id);
+    w_->action(QStringLiteral("deleteLayer"))->trigger();
+    QCOMPARE(doc()->count(), 0);
+    QCOMPARE(w_->view()->actorCount(), 0);
+    undo->undo();
+    QCOMPARE(doc()->count(), 1);
+    QCOMPARE(doc()->at(0).id, id);
+    QCOMPARE(doc()->at(0).mesh, mesh);
+    QCOMPARE(w_->view()->actorCount(), 1);
+  }
+
+  void savesAndReopensEveryWrittenFormat() {
+    doc()->setCurrentLayer(doc()->at(0).id);
+    const std::size_t faces = doc()->at(0).mesh->faces.size();
+    for (const char* ext : {"ply", "stl", "obj", "off"}) {
+      const QString path = scratch_ + QStringLiteral("/saved.") + QString::fromLatin1(ext);
+      QVERIFY(w_->saveCurrentLayer(path));
+      const TriangleMesh back = readMesh(path.toStdString());
+      QCOMPARE(back.faces.size(), faces);
+    }
+    // A layer saved under an unknown extension is refused with the file named.
+    QVERIFY(!w_->saveCurrentLayer(scratch_ + QStringLiteral("/saved.xyz")));
+    QVERIFY(w_->log()->lines().last().contains(QStringLiteral("saved.xyz")));
+  }
+
+  void dropOpensFiles() {
+    const int before = doc()->count();
+    auto* mime = new QMimeData;
+    mime->setUrls({QUrl::fromLocalFile(scratch_ + QStringLiteral("/saved.stl"))});
+    QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(w_.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(100, 100), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(w_.get(), &drop);
+    QVERIFY(test::waitIdle(w_->tasks()));
+    QCOMPARE(doc()->count(), before + 1);
+    QCOMPARE(doc()->at(doc()->count() - 1).name, QStringLiteral("saved"));
+    delete mime;
+    // Back to one layer for the views below.
+    doc()->undoStack()->undo();
+    QCOMPARE(doc()->count(), before);
+  }
+
+  void measuresBetweenPickedPoints() {
+    View3D* v = w_->view();
+    v->resetCamera();
+    v->render();
+    QTest::qWait(100);
+    // A click in the middle of the view lands on the bust.
+    const auto hit = v->pick(v->width() / 2, v->height() / 2);
+    QVERIFY(hit.has_value());
+    const AxisBox box = doc()->at(0).mesh->bounds();
+    QVERIFY(((hit->array() >= box.min.array() - 1e-3) && (hit->array() <= box.max.array() + 1e-3))
+                .all());
+    w_->action(QStringLiteral("measure"))->trigger();
+    QVERIFY(v->measuring());
+    v->addMeasurePoint(Vec3d(0, 0, 0));
+    QVERIFY(!v->measuredDistance());
+    v->addMeasurePoint(Vec3d(0.3, 0.4, 0));
+    QVERIFY(v->measuredDistance());
+    QCOMPARE(*v->measuredDistance(), 0.5);
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-measure"));
+    w_->action(QStringLiteral("measure"))->trigger();
+    QVERIFY(!v->measuring());
+    QVERIFY(!v->measuredDistance());
+  }
+
+  void standardViewsShowDifferentSides() {
+    View3D* v = w_->view();
+    v->setStandardView(StandardView::Front);
+    const QImage front = v->grabImage();
+    v->setStandardView(StandardView::Left);
+    const QImage left = v->grabImage();
+    v->setStandardView(StandardView::Top);
+    const QImage top = v->grabImage();
+    // The mesh is drawn: hiding its layer changes the picture.
+    const int id = doc()->at(0).id;
+    doc()->undoStack()->push(new SetVisibilityCommand(doc(), id, false));
+    v->setStandardView(StandardView::Front);
+    const QImage hidden = v->grabImage();
+    doc()->undoStack()->undo();
+    v->setStandardView(StandardView::Front);
+    QVERIFY(imageDifference(front, hidden) > 0.02);
+    QCOMPARE(imageDifference(front, v->grabImage()), 0.0);  // and showing it again restores it
+    QVERIFY(imageDifference(front, left) > 0.02);
+    QVERIFY(imageDifference(left, top) > 0.02);
+    QVERIFY(w_->saveScreenshot(scratch_ + QStringLiteral("/view.png")));
+    QVERIFY(!QImage(scratch_ + QStringLiteral("/view.png")).isNull());
+    v->resetCamera();
+  }
+
+  void cancellingALongTaskLeavesTheDocumentAsItWas() {
+    const int layers = doc()->count();
+    const int commands = doc()->undoStack()->count();
+    QSignalSpy cancelled(w_->tasks(), &TaskRunner::cancelled);
+    // A task that would run for minutes unless cancelled.
+    QVERIFY(
+        w_->tasks()->start(QStringLiteral("long"), [](const Progress& p) -> std::function<void()> {
+          for (int i = 0; i < 600000; ++i) {
+            p.report(i / 600000.0, "working");
+            p.checkCancelled();
+            QThread::usleep(100);
+          }
+          return [] {};
+        }));
+    QTest::qWait(200);
+    w_->action(QStringLiteral("cancelTask"))->trigger();
+    QVERIFY(test::waitIdle(w_->tasks(), 10000));
+    QCOMPARE(cancelled.count(), 1);
+    // The procedural bust, cancelled at once: nothing is added.
+    if (w_->action(QStringLiteral("bust"))->isEnabled()) {
+      QVERIFY(w_->addProceduralBust());
+      w_->tasks()->cancel();
+      QVERIFY(test::waitIdle(w_->tasks()));
+      QCOMPARE(cancelled.count(), 2);
+    }
+    QCOMPARE(doc()->count(), layers);
+    QCOMPARE(doc()->undoStack()->count(), commands);
+    QVERIFY(w_->log()->lines().last().contains(QStringLiteral("unchanged")));
+  }
+
+  void buildsTheProceduralBust() {
+    if (!w_->action(QStringLiteral("bust"))->isEnabled())
+      QSKIP("engine/subject is not in this build");
+    QElapsedTimer timer;
+    timer.start();
+    QVERIFY(w_->addProceduralBust());
+    QVERIFY(test::waitIdle(w_->tasks()));
+    qInfo("procedural bust built and shown in %lld ms", static_cast<long long>(timer.elapsed()));
+    const Layer& l = doc()->at(doc()->count() - 1);
+    QVERIFY(l.mesh);
+    QVERIFY(l.mesh->faces.size() > 100000);
+    doc()->setCurrentLayer(doc()->at(0).id);
+    doc()->undoStack()->push(new SetVisibilityCommand(doc(), doc()->at(0).id, false));
+    doc()->setCurrentLayer(l.id);
+    w_->view()->setStandardView(StandardView::Front);
+  }
+
+  // A figure, not an assertion (speed targets belong to benchmarks): the
+  // time per frame while orbiting a million-triangle mesh on this machine's
+  // renderer (Mesa under Xvfb in CI).
+  void reportsTheFrameTimeOfAMillionTriangles() {
+    auto mesh = std::make_shared<TriangleMesh>();
+    const int n = 709;  // (n-1)^2 * 2 = 1,002,528 triangles: a wavy sheet
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        mesh->vertices.emplace_back(i * 0.001f, j * 0.001f,
+                                    0.02f * std::sin(i * 0.05f) * std::cos(j * 0.05f));
+    for (int j = 0; j + 1 < n; ++j)
+      for (int i = 0; i + 1 < n; ++i) {
+        const int a = j * n + i;
+        mesh->faces.emplace_back(a, a + 1, a + n + 1);
+        mesh->faces.emplace_back(a, a + n + 1, a + n);
+      }
+    QVERIFY(mesh->faces.size() >= 1000000);
+    Layer l;
+    l.name = QStringLiteral("million");
+    l.mesh = mesh;
+    QElapsedTimer timer;
+    timer.start();
+    doc()->undoStack()->push(new AddLayerCommand(doc(), l));
+    const qint64 add_ms = timer.elapsed();
+    View3D* v = w_->view();
+    v->resetCamera();
+    (void)v->grabImage();
+    timer.restart();
+    const int frames = 10;
+    for (int k = 0; k < frames; ++k) {
+      v->setStandardView(k % 2 ? StandardView::Left : StandardView::Front);
+      (void)v->grabImage();
+    }
+    qInfo("1M triangles: added and drawn in %lld ms; %.1f ms per orbit frame",
+          static_cast<long long>(add_ms), double(timer.elapsed()) / frames);
+    doc()->undoStack()->undo();
+  }
+
+  void printerKeysAreStoredButNeverShown() {
+    StudioSettings* s = w_->settings();
+    s->setPrinterHost(QStringLiteral("Prusa MK4"), QStringLiteral("http://prusa.local"),
+                      QStringLiteral("SECRET-KEY-123"));
+    s->setPrinterHost(QStringLiteral("Prusa MK4"), QStringLiteral("http://prusa.lan"),
+                      QString());  // keeps the key
+    QCOMPARE(s->printerHosts().size(), 1);
+    QVERIFY(s->printerHosts()[0].has_key);
+    QCOMPARE(s->printerHosts()[0].url, QStringLiteral("http://prusa.lan"));
+    QCOMPARE(s->printerHostKey(QStringLiteral("Prusa MK4")), QStringLiteral("SECRET-KEY-123"));
+    bool checked = false;
+    QTimer::singleShot(300, [&] {
+      auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+      if (!dialog) return;
+      for (auto* t : dialog->findChildren<QTableWidget*>())
+        for (int r = 0; r < t->rowCount(); ++r)
+          for (int c = 0; c < t->columnCount(); ++c)
+            if (t->item(r, c)) QVERIFY(!t->item(r, c)->text().contains(QStringLiteral("SECRET")));
+      for (auto* e : dialog->findChildren<QLineEdit*>())
+        QVERIFY(!e->text().contains(QStringLiteral("SECRET")));
+      test::saveScreenshot(dialog, QStringLiteral("printer-hosts"));
+      checked = true;
+      dialog->reject();
+    });
+    w_->action(QStringLiteral("printerHosts"))->trigger();
+    QVERIFY(checked);
+  }
+
+  void screenshotsInEnglishAndFrench() {
+    w_->resize(1920, 1080);
+    QTest::qWait(200);
+    w_->view()->resetCamera();
+    const QImage en = test::saveScreenshot(w_.get(), QStringLiteral("main-window-1920x1080-en"));
+    QCOMPARE(en.size(), w_->size() * w_->devicePixelRatio());
+    w_->resize(1280, 800);
+    QTest::qWait(200);
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-1280x800-en"));
+
+    w_->action(QStringLiteral("language-fr"))->trigger();
+    QCOMPARE(installedLanguage(), QStringLiteral("fr"));
+    QCOMPARE(w_->action(QStringLiteral("open"))->text(), QStringLiteral("&Ouvrir\u2026"));
+    QCOMPARE(w_->settings()->language(), QStringLiteral("fr"));
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-1280x800-fr"));
+    w_->resize(1920, 1080);
+    QTest::qWait(200);
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-1920x1080-fr"));
+    w_->action(QStringLiteral("language-zh_CN"))->trigger();
+    QCOMPARE(installedLanguage(), QStringLiteral("zh_CN"));
+    QVERIFY(w_->action(QStringLiteral("open"))->text() != QStringLiteral("&Open\u2026"));
+    w_->action(QStringLiteral("language-en"))->trigger();
+    QCOMPARE(w_->action(QStringLiteral("open"))->text(), QStringLiteral("&Open\u2026"));
+  }
+};
+
+HEADSCAN_GUI_TEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

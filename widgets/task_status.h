@@ -1,0 +1,28 @@
+#pragma once
+// A running task as the status bar (or a wizard page) shows it: its title
+// and stage, a progress bar and a cancel button. Hidden while idle.
+
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QToolButton;
+
+namespace headscan::studio {
+
+class TaskRunner;
+
+class TaskStatus : public QWidget {
+  Q_OBJECT
+ public:
+  explicit TaskStatus(TaskRunner* runner, QWidget* parent = nullptr);
+  QToolButton* cancelButton() const { return cancel_; }
+  QProgressBar* progressBar() const { return bar_; }
+
+ private:
+  QLabel* label_;
+  QProgressBar* bar_;
+  QToolButton* cancel_;
+};
+
+}  // namespace headscan::studio

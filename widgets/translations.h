@@ -1,0 +1,20 @@
+#pragma once
+// The studio's languages: English (the source), French, Simplified Chinese.
+// The .qm files are built from translations/*.ts by lrelease.
+
+#include <QString>
+#include <QStringList>
+
+namespace headscan::studio {
+
+/// Language codes the studio offers: "en", "fr", "zh_CN".
+QStringList availableLanguages();
+/// The language's own name ("Français", "简体中文").
+QString languageName(const QString& code);
+/// Replaces the installed studio translation with `code`'s ("en" removes it).
+/// Returns false when its .qm file is not found (the UI stays in English).
+bool installLanguage(const QString& code);
+/// The code currently installed ("en" when none).
+QString installedLanguage();
+
+}  // namespace headscan::studio

@@ -1,0 +1,460 @@
+#include "widgets/view3d.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellPicker.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <QLabel>
+#include <QVBoxLayout>
+#include <cstring>
+
+#include "widgets/document.h"
+
+namespace headscan::studio {
+
+namespace {
+
+vtkSmartPointer<vtkPoints> toPoints(const std::vector<Vec3f>& pts) {
+  auto arr = vtkSmartPointer<vtkFloatArray>::New();
+  arr->SetNumberOfComponents(3);
+  arr->SetNumberOfTuples(static_cast<vtkIdType>(pts.size()));
+  static_assert(sizeof(Vec3f) == 3 * sizeof(float));
+  if (!pts.empty()) std::memcpy(arr->GetPointer(0), pts.data(), pts.size() * sizeof(Vec3f));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(arr);
+  return points;
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> toColours(const std::vector<Rgb8>& colours) {
+  auto arr = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  arr->SetNumberOfComponents(3);
+  arr->SetName("colours");
+  arr->SetNumberOfTuples(static_cast<vtkIdType>(colours.size()));
+  static_assert(sizeof(Rgb8) == 3);
+  if (!colours.empty()) std::memcpy(arr->GetPointer(0), colours.data(), colours.size() * 3);
+  return arr;
+}
+
+/// Cells of one size (1: vertices, 2: lines, 3: triangles) from flat indices.
+vtkSmartPointer<vtkCellArray> toCells(const std::vector<vtkIdType>& flat, int size) {
+  const vtkIdType n = static_cast<vtkIdType>(flat.size()) / size;
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(n + 1);
+  for (vtkIdType i = 0; i <= n; ++i)
+    offsets->SetValue(i, i * size);
+  auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
+  conn->SetNumberOfTuples(static_cast<vtkIdType>(flat.size()));
+  if (!flat.empty()) std::memcpy(conn->GetPointer(0), flat.data(), flat.size() * sizeof(vtkIdType));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, conn);
+  return cells;
+}
+
+vtkSmartPointer<vtkPolyData> meshToPolyData(const TriangleMesh& mesh, bool vertex_colours) {
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toPoints(mesh.vertices));
+  std::vector<vtkIdType> flat;
+  flat.reserve(mesh.faces.size() * 3);
+  for (const auto& f : mesh.faces) {
+    flat.push_back(f.x());
+    flat.push_back(f.y());
+    flat.push_back(f.z());
+  }
+  poly->SetPolys(toCells(flat, 3));
+  if (mesh.hasNormals()) {
+    auto n = vtkSmartPointer<vtkFloatArray>::New();
+    n->SetNumberOfComponents(3);
+    n->SetNumberOfTuples(static_cast<vtkIdType>(mesh.normals.size()));
+    std::memcpy(n->GetPointer(0), mesh.normals.data(), mesh.normals.size() * sizeof(Vec3f));
+    poly->GetPointData()->SetNormals(n);
+  }
+  if (vertex_colours && mesh.hasColors()) poly->GetPointData()->SetScalars(toColours(mesh.colors));
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> cloudToPolyData(const PointCloud& cloud) {
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toPoints(cloud.points));
+  std::vector<vtkIdType> flat(cloud.points.size());
+  for (std::size_t i = 0; i < flat.size(); ++i)
+    flat[i] = static_cast<vtkIdType>(i);
+  poly->SetVerts(toCells(flat, 1));
+  if (cloud.hasColors()) poly->GetPointData()->SetScalars(toColours(cloud.colors));
+  return poly;
+}
+
+vtkSmartPointer<vtkActor> actorFor(vtkSmartPointer<vtkPolyData> poly, bool smooth_normals) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  if (smooth_normals && !poly->GetPointData()->GetNormals() && poly->GetNumberOfPolys() > 0) {
+    // Files without normals would otherwise render faceted.
+    auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+    normals->SetInputData(poly);
+    normals->SplittingOff();
+    normals->ConsistencyOff();
+    normals->Update();
+    mapper->SetInputData(normals->GetOutput());
+  } else {
+    mapper->SetInputData(poly);
+  }
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarVisibility(poly->GetPointData()->GetScalars() != nullptr);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+void setColour(vtkActor* actor, const QColor& c, double opacity = 1.0) {
+  actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+  actor->GetProperty()->SetOpacity(opacity);
+}
+
+}  // namespace
+
+struct View3D::Impl {
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
+  vtkSmartPointer<vtkRenderer> renderer;
+  vtkSmartPointer<vtkCellPicker> picker;
+  vtkSmartPointer<vtkCallbackCommand> click;
+  std::map<int, vtkSmartPointer<vtkActor>> layers;
+  std::map<int, const void*> layer_geometry;  // what each layer actor was built from
+  std::map<QString, vtkSmartPointer<vtkActor>> overlays;
+  vtkSmartPointer<vtkActor> measure_actor;
+};
+
+View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  vtk_ = new QVTKOpenGLNativeWidget(this);
+  layout->addWidget(vtk_);
+  impl_->window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtk_->setRenderWindow(impl_->window);
+  impl_->renderer = vtkSmartPointer<vtkRenderer>::New();
+  impl_->renderer->GradientBackgroundOn();
+  impl_->renderer->SetBackground(0.20, 0.22, 0.26);
+  impl_->renderer->SetBackground2(0.52, 0.56, 0.62);
+  impl_->window->AddRenderer(impl_->renderer);
+  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  vtk_->interactor()->SetInteractorStyle(style);
+  impl_->picker = vtkSmartPointer<vtkCellPicker>::New();
+  impl_->picker->SetTolerance(0.002);
+
+  // In measuring mode a left click picks a point instead of starting an orbit.
+  impl_->click = vtkSmartPointer<vtkCallbackCommand>::New();
+  impl_->click->SetClientData(this);
+  impl_->click->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto* self = static_cast<View3D*>(client);
+    if (!self->measuring_ && !self->picking_) return;
+    auto* iren = static_cast<vtkRenderWindowInteractor*>(caller);
+    const int* pos = iren->GetEventPosition();
+    if (self->impl_->picker->Pick(pos[0], pos[1], 0, self->impl_->renderer)) {
+      double p[3];
+      self->impl_->picker->GetPickPosition(p);
+      if (self->measuring_)
+        self->addMeasurePoint(Vec3d(p[0], p[1], p[2]));
+      else
+        emit self->pointPicked(Vec3d(p[0], p[1], p[2]));
+    }
+    self->impl_->click->SetAbortFlag(1);
+  });
+  vtk_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, impl_->click, 10.0f);
+
+  measure_label_ = new QLabel(vtk_);
+  measure_label_->setObjectName(QStringLiteral("measureLabel"));
+  measure_label_->setStyleSheet(
+      QStringLiteral("QLabel { background: rgba(20,20,24,190); color: white; padding: 4px 8px; "
+                     "border-radius: 3px; }"));
+  measure_label_->move(8, 8);
+  measure_label_->hide();
+  setMinimumSize(320, 240);
+}
+
+View3D::~View3D() = default;
+
+void View3D::setDocument(Document* doc) {
+  if (doc_) {
+    disconnect(doc_, nullptr, this, nullptr);
+    for (auto& [id, actor] : impl_->layers)
+      impl_->renderer->RemoveActor(actor);
+    impl_->layers.clear();
+    impl_->layer_geometry.clear();
+  }
+  doc_ = doc;
+  if (!doc) return;
+  connect(doc, &Document::layerInserted, this, [this](int id, int) {
+    syncLayer(id);
+    if (!first_fit_done_) {
+      first_fit_done_ = true;
+      resetCamera();
+    }
+    render();
+  });
+  connect(doc, &Document::layerRemoved, this, [this](int id) {
+    removeLayerActor(id);
+    render();
+  });
+  connect(doc, &Document::layerChanged, this, [this](int id, int) {
+    syncLayer(id);
+    render();
+  });
+  for (int id : doc->ids())
+    syncLayer(id);
+  if (doc->count() > 0) {
+    first_fit_done_ = true;
+    resetCamera();
+  }
+}
+
+void View3D::removeLayerActor(int id) {
+  if (auto it = impl_->layers.find(id); it != impl_->layers.end()) {
+    impl_->renderer->RemoveActor(it->second);
+    impl_->layers.erase(it);
+    impl_->layer_geometry.erase(id);
+  }
+}
+
+void View3D::syncLayer(int id) {
+  const Layer* l = doc_ ? doc_->find(id) : nullptr;
+  if (!l) {
+    removeLayerActor(id);
+    return;
+  }
+  const void* geometry = l->mesh ? static_cast<const void*>(l->mesh.get()) : l->cloud.get();
+  auto it = impl_->layers.find(id);
+  const bool rebuild = it == impl_->layers.end() || impl_->layer_geometry[id] != geometry ||
+                       (it->second->GetMapper()->GetScalarVisibility() != 0) !=
+                           (l->use_vertex_colours && l->mesh && l->mesh->hasColors());
+  if (rebuild) {
+    removeLayerActor(id);
+    vtkSmartPointer<vtkActor> actor;
+    if (l->mesh && !l->mesh->empty()) {
+      actor = actorFor(meshToPolyData(*l->mesh, l->use_vertex_colours), true);
+    } else if (l->cloud && !l->cloud->empty()) {
+      actor = actorFor(cloudToPolyData(*l->cloud), false);
+      actor->GetProperty()->SetPointSize(2);
+    }
+    if (!actor) return;
+    actor->GetProperty()->SetSpecular(0.15);
+    impl_->renderer->AddActor(actor);
+    impl_->layers[id] = actor;
+    impl_->layer_geometry[id] = geometry;
+    it = impl_->layers.find(id);
+  }
+  setColour(it->second, l->colour);
+  it->second->SetVisibility(l->visible);
+}
+
+void View3D::setOverlayMesh(const QString& key, std::shared_ptr<const TriangleMesh> mesh,
+                            const QColor& colour, double opacity, bool vertex_colours) {
+  removeOverlay(key);
+  if (!mesh || mesh->empty()) return;
+  auto actor = actorFor(meshToPolyData(*mesh, vertex_colours), true);
+  setColour(actor, colour, opacity);
+  impl_->renderer->AddActor(actor);
+  impl_->overlays[key] = actor;
+}
+
+void View3D::setOverlayLines(const QString& key,
+                             const std::vector<std::pair<Vec3d, Vec3d>>& segments,
+                             const QColor& colour, double width_px) {
+  removeOverlay(key);
+  if (segments.empty()) return;
+  std::vector<Vec3f> pts;
+  std::vector<vtkIdType> flat;
+  for (const auto& [a, b] : segments) {
+    flat.push_back(static_cast<vtkIdType>(pts.size()));
+    pts.push_back(a.cast<float>());
+    flat.push_back(static_cast<vtkIdType>(pts.size()));
+    pts.push_back(b.cast<float>());
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toPoints(pts));
+  poly->SetLines(toCells(flat, 2));
+  auto actor = actorFor(poly, false);
+  setColour(actor, colour);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(width_px));
+  actor->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(actor);
+  impl_->overlays[key] = actor;
+}
+
+void View3D::removeOverlay(const QString& key) {
+  if (auto it = impl_->overlays.find(key); it != impl_->overlays.end()) {
+    impl_->renderer->RemoveActor(it->second);
+    impl_->overlays.erase(it);
+  }
+}
+
+void View3D::clearOverlays() {
+  for (auto& [key, actor] : impl_->overlays)
+    impl_->renderer->RemoveActor(actor);
+  impl_->overlays.clear();
+}
+
+void View3D::resetCamera() {
+  impl_->renderer->ResetCamera();
+  render();
+}
+
+void View3D::setStandardView(StandardView view) {
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  double fp[3];
+  cam->GetFocalPoint(fp);
+  // Subject frame: z up, face along +y, the subject's right along +x.
+  Vec3d dir(0, 1, 0), up(0, 0, 1);
+  switch (view) {
+    case StandardView::Front:
+      dir = {0, 1, 0};
+      break;
+    case StandardView::Back:
+      dir = {0, -1, 0};
+      break;
+    case StandardView::Left:
+      dir = {-1, 0, 0};
+      break;
+    case StandardView::Right:
+      dir = {1, 0, 0};
+      break;
+    case StandardView::Top:
+      dir = {0, 0, 1};
+      up = {0, 1, 0};
+      break;
+  }
+  cam->SetFocalPoint(fp);
+  cam->SetPosition(fp[0] + dir.x(), fp[1] + dir.y(), fp[2] + dir.z());
+  cam->SetViewUp(up.x(), up.y(), up.z());
+  impl_->renderer->ResetCamera();
+  render();
+}
+
+void View3D::setMeasuring(bool on) {
+  measuring_ = on;
+  if (!on) clearMeasurement();
+  setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+}
+
+void View3D::setPicking(bool on) {
+  picking_ = on;
+  setCursor(on || measuring_ ? Qt::CrossCursor : Qt::ArrowCursor);
+}
+
+void View3D::setMarkers(const QString& key, const std::vector<Vec3d>& points,
+                        const QColor& colour) {
+  removeOverlay(key);
+  if (points.empty()) return;
+  std::vector<Vec3f> pts;
+  std::vector<vtkIdType> verts;
+  for (const auto& q : points) {
+    verts.push_back(static_cast<vtkIdType>(pts.size()));
+    pts.push_back(q.cast<float>());
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toPoints(pts));
+  poly->SetVerts(toCells(verts, 1));
+  auto actor = actorFor(poly, false);
+  setColour(actor, colour);
+  actor->GetProperty()->SetPointSize(12);
+  actor->GetProperty()->SetRenderPointsAsSpheres(true);
+  actor->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(actor);
+  impl_->overlays[key] = actor;
+  render();
+}
+
+void View3D::addMeasurePoint(const Vec3d& p) {
+  if (measure_points_.size() >= 2) measure_points_.clear();
+  measure_points_.push_back(p);
+  emit pointPicked(p);
+  if (impl_->measure_actor) impl_->renderer->RemoveActor(impl_->measure_actor);
+  std::vector<Vec3f> pts;
+  std::vector<vtkIdType> verts, line;
+  for (const auto& q : measure_points_) {
+    verts.push_back(static_cast<vtkIdType>(pts.size()));
+    pts.push_back(q.cast<float>());
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toPoints(pts));
+  poly->SetVerts(toCells(verts, 1));
+  if (pts.size() == 2) poly->SetLines(toCells({0, 1}, 2));
+  impl_->measure_actor = actorFor(poly, false);
+  setColour(impl_->measure_actor, QColor(255, 210, 40));
+  impl_->measure_actor->GetProperty()->SetPointSize(10);
+  impl_->measure_actor->GetProperty()->SetRenderPointsAsSpheres(true);
+  impl_->measure_actor->GetProperty()->SetLineWidth(3);
+  impl_->measure_actor->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(impl_->measure_actor);
+  updateMeasureLabel();
+  if (auto d = measuredDistance()) emit measured(*d, measure_label_->text());
+  render();
+}
+
+void View3D::clearMeasurement() {
+  measure_points_.clear();
+  if (impl_->measure_actor) impl_->renderer->RemoveActor(impl_->measure_actor);
+  impl_->measure_actor = nullptr;
+  updateMeasureLabel();
+  render();
+}
+
+std::optional<double> View3D::measuredDistance() const {
+  if (measure_points_.size() != 2) return std::nullopt;
+  return (measure_points_[0] - measure_points_[1]).norm();
+}
+
+void View3D::updateMeasureLabel() {
+  if (measure_points_.empty()) {
+    measure_label_->setVisible(measuring_);
+    measure_label_->setText(tr("Click two points on a surface"));
+  } else if (measure_points_.size() == 1) {
+    measure_label_->setText(tr("Click the second point"));
+  } else {
+    const double d = *measuredDistance();
+    if (units_ == QLatin1String("m"))
+      measure_label_->setText(tr("Distance: %1 mm").arg(d * 1000.0, 0, 'f', 1));
+    else
+      measure_label_->setText(tr("Distance: %1 %2").arg(d, 0, 'g', 5).arg(units_));
+  }
+  measure_label_->adjustSize();
+  if (measuring_ || !measure_points_.empty()) measure_label_->show();
+}
+
+std::optional<Vec3d> View3D::pick(int x, int y) {
+  const double dpr = vtk_->devicePixelRatioF();
+  const int px = static_cast<int>(x * dpr);
+  const int py = static_cast<int>((vtk_->height() - 1 - y) * dpr);
+  if (!impl_->picker->Pick(px, py, 0, impl_->renderer)) return std::nullopt;
+  double p[3];
+  impl_->picker->GetPickPosition(p);
+  return Vec3d(p[0], p[1], p[2]);
+}
+
+QImage View3D::grabImage() {
+  return vtk_->grabFramebuffer();
+}
+
+void View3D::render() {
+  if (vtk_->isVisible()) impl_->window->Render();
+  vtk_->update();
+}
+
+int View3D::actorCount() const {
+  return static_cast<int>(impl_->layers.size() + impl_->overlays.size());
+}
+
+}  // namespace headscan::studio

@@ -1,0 +1,101 @@
+#pragma once
+// The 3D view: a VTK render window in a Qt widget (QVTKOpenGLNativeWidget)
+// that shows a document's visible layers plus overlays a wizard adds (a cut
+// plane, a build volume). Orbit with the left button, pan with the middle
+// button or shift+left, zoom with the wheel (VTK's trackball camera). It
+// converts engine meshes to VTK data for drawing; it computes nothing else.
+
+#include <QColor>
+#include <QImage>
+#include <QPointer>
+#include <QWidget>
+#include <map>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "engine/core/mesh.h"
+
+class QLabel;
+class QVTKOpenGLNativeWidget;
+
+namespace headscan::studio {
+
+class Document;
+
+/// Standard views in the subject frame (z up, the face looking along +y).
+enum class StandardView { Front, Back, Left, Right, Top };
+
+class View3D : public QWidget {
+  Q_OBJECT
+ public:
+  explicit View3D(QWidget* parent = nullptr);
+  ~View3D() override;
+
+  /// Shows the document's visible layers and follows its changes (nullptr: none).
+  void setDocument(Document* doc);
+
+  /// An extra mesh drawn with `colour` and `opacity` (0..1), or its vertex
+  /// colours; replaces any overlay with the same key.
+  void setOverlayMesh(const QString& key, std::shared_ptr<const TriangleMesh> mesh,
+                      const QColor& colour, double opacity = 1.0, bool vertex_colours = false);
+  /// Line segments (e.g. a build volume's edges).
+  void setOverlayLines(const QString& key, const std::vector<std::pair<Vec3d, Vec3d>>& segments,
+                       const QColor& colour, double width_px = 2.0);
+  void removeOverlay(const QString& key);
+  void clearOverlays();
+
+  /// Fits the camera to everything shown.
+  void resetCamera();
+  void setStandardView(StandardView view);
+
+  /// Measurement: while on, two left clicks on surfaces give a distance.
+  void setMeasuring(bool on);
+  bool measuring() const { return measuring_; }
+  /// Picking: while on, a left click on a surface emits pointPicked (point pairs).
+  void setPicking(bool on);
+  bool picking() const { return picking_; }
+  /// Small markers at `points` (picked pairs), numbered by order.
+  void setMarkers(const QString& key, const std::vector<Vec3d>& points, const QColor& colour);
+  /// Adds a measurement point as a click would (tests, and picked points).
+  void addMeasurePoint(const Vec3d& p);
+  void clearMeasurement();
+  /// The last measured distance in the shown units, when two points are set.
+  std::optional<double> measuredDistance() const;
+  /// The unit label of measurements ("m", "mm"); the view shows millimetres for "m".
+  void setUnits(const QString& units) { units_ = units; }
+
+  /// Picks the surface under widget pixel (x, y); nullopt when nothing is hit.
+  std::optional<Vec3d> pick(int x, int y);
+
+  /// The rendered image (OpenGL framebuffer), at device pixels.
+  QImage grabImage();
+  /// Renders now (tests call this before grabbing).
+  void render();
+
+  /// Number of VTK actors for layers and overlays (tests).
+  int actorCount() const;
+
+ signals:
+  void measured(double distance, const QString& text);
+  void pointPicked(const Vec3d& p);
+
+ private:
+  struct Impl;
+  void syncLayer(int id);
+  void removeLayerActor(int id);
+  void updateMeasureLabel();
+
+  std::unique_ptr<Impl> impl_;
+  QVTKOpenGLNativeWidget* vtk_ = nullptr;
+  QLabel* measure_label_ = nullptr;
+  QPointer<Document> doc_;
+  bool measuring_ = false;
+  bool picking_ = false;
+  bool first_fit_done_ = false;
+  QString units_ = QStringLiteral("m");
+  std::vector<Vec3d> measure_points_;
+};
+
+}  // namespace headscan::studio

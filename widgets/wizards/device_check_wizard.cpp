@@ -1,0 +1,37 @@
+#include "widgets/wizards/device_check_wizard.h"
+
+#include "widgets/log_widget.h"
+#include "widgets/studio_settings.h"
+#include "widgets/wizards/device_list_page.h"
+#include "widgets/wizards/device_test_page.h"
+
+namespace headscan::studio {
+
+DeviceCheckWizard::DeviceCheckWizard(const StudioContext& context, QWidget* parent)
+    : QWizard(parent), context_(context) {
+  setObjectName(QStringLiteral("deviceCheckWizard"));
+  setWindowTitle(tr("Device check"));
+  list_ = new DeviceListPage(this);
+  test_ = new DeviceTestPage(this);
+  setPage(ListPage, list_);
+  setPage(TestPage, test_);
+  resize(1100, 700);
+}
+
+DeviceCheckWizard::~DeviceCheckWizard() = default;
+
+void DeviceCheckWizard::accept() {
+  // The first depth camera that passed becomes the default of the live scan.
+  for (int row : chosen) {
+    const DeviceEntry& d = devices[std::size_t(row)];
+    if ((d.kind == DeviceEntry::SimKinect || d.usb.kind == UsbKind::KinectV2) &&
+        test_->passed(row)) {
+      context_.settings->setDepthDevice(d.id);
+      context_.log->info(tr("Depth camera: %1").arg(d.name));
+      break;
+    }
+  }
+  QWizard::accept();
+}
+
+}  // namespace headscan::studio

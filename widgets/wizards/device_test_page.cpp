@@ -1,0 +1,167 @@
+#include "widgets/wizards/device_test_page.h"
+
+#include <QHeaderView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <memory>
+
+#include "devices/sim/simulator.h"
+#include "engine/robot/differential_drive.h"
+#include "widgets/log_widget.h"
+#include "widgets/task_runner.h"
+#include "widgets/task_status.h"
+#include "widgets/wizards/device_check_wizard.h"
+
+namespace headscan::studio {
+
+namespace {
+struct TestResult {
+  int row = 0;
+  bool ok = false;
+  QString message;
+};
+}  // namespace
+
+DeviceTestPage::DeviceTestPage(DeviceCheckWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
+  setTitle(tr("Device tests"));
+  setSubTitle(tr("Each device is asked for data: a depth frame, sensor samples, encoder counts."));
+  tasks_ = new TaskRunner(this);
+  auto* layout = new QVBoxLayout(this);
+  table_ = new QTableWidget(0, 3, this);
+  table_->setObjectName(QStringLiteral("testTable"));
+  table_->setHorizontalHeaderLabels({tr("Device"), tr("Result"), tr("Details")});
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
+  table_->verticalHeader()->setVisible(false);
+  table_->setWordWrap(true);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  layout->addWidget(table_, 1);
+  layout->addWidget(new TaskStatus(tasks_, this));
+  connect(tasks_, &TaskRunner::finished, this, &QWizardPage::completeChanged);
+  connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
+    wizard_->context().log->error(tr("Device test failed: %1").arg(m));
+  });
+}
+
+void DeviceTestPage::initializePage() {
+  passed_.clear();
+  const auto devices = wizard_->devices;
+  const auto chosen = wizard_->chosen;
+  table_->setRowCount(int(chosen.size()));
+  for (int i = 0; i < int(chosen.size()); ++i) {
+    table_->setItem(i, 0, new QTableWidgetItem(devices[std::size_t(chosen[i])].name));
+    table_->setItem(i, 1, new QTableWidgetItem(tr("testing…")));
+    table_->setItem(i, 2, new QTableWidgetItem());
+  }
+  tasks_->run<std::vector<TestResult>>(
+      tr("Testing devices"),
+      [devices, chosen](const Progress& progress) {
+        std::vector<TestResult> out;
+        std::unique_ptr<sim::ScanSimulation> simulation;
+        auto needSim = [&] {
+          if (simulation) return;
+          sim::SimulationOptions options;
+          options.frames = 2;
+          sim::SubjectChoice subject = sim::loadSubject(options, progress.sub(0, 0.3));
+          simulation = std::make_unique<sim::ScanSimulation>(options, std::move(subject.mesh),
+                                                             subject.head_height_m, subject.source);
+        };
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+          progress.checkCancelled();
+          const DeviceEntry& d = devices[std::size_t(chosen[i])];
+          TestResult r;
+          r.row = chosen[i];
+          if (d.kind == DeviceEntry::SimKinect) {
+            needSim();
+            sim::SimulatedKinect camera(*simulation);
+            const auto frame = camera.next();
+            std::size_t valid = 0;
+            double lo = 1e9, hi = 0;
+            if (frame)
+              for (auto v : frame->depth.data)
+                if (v) {
+                  ++valid;
+                  lo = std::min(lo, v / frame->depth.units_per_metre);
+                  hi = std::max(hi, v / frame->depth.units_per_metre);
+                }
+            r.ok = frame && valid > 0;
+            r.message =
+                r.ok ? DeviceTestPage::tr("depth frame %1 × %2, %3% of pixels measured, %4 to %5 m")
+                           .arg(frame->depth.width())
+                           .arg(frame->depth.height())
+                           .arg(100.0 * valid / frame->depth.data.size(), 0, 'f', 1)
+                           .arg(lo, 0, 'f', 2)
+                           .arg(hi, 0, 'f', 2)
+                     : DeviceTestPage::tr("no depth frame arrived");
+          } else if (d.kind == DeviceEntry::SimSensor) {
+            needSim();
+            const auto& imu = simulation->imu().samples;
+            const double span = imu.size() > 1 ? imu.back().t - imu.front().t : 0.0;
+            r.ok = imu.size() > 10 && span > 0;
+            r.message =
+                r.ok ? DeviceTestPage::tr("%1 IMU samples at %2 Hz, |g| = %3 m/s², field %4 µT")
+                           .arg(imu.size())
+                           .arg((imu.size() - 1) / span, 0, 'f', 1)
+                           .arg(imu.front().accel.norm(), 0, 'f', 2)
+                           .arg(imu.front().mag.norm(), 0, 'f', 1)
+                     : DeviceTestPage::tr("the sensor sent no samples");
+          } else if (d.kind == DeviceEntry::SimRobot) {
+            needSim();
+            const auto& traj = simulation->trajectory();
+            const auto& odo = traj.odometry();
+            r.ok = odo.size() > 2 && odo.back().right_ticks > odo.back().left_ticks &&
+                   odo.back().left_ticks > 0;
+            const auto& p = traj.params();
+            r.message =
+                r.ok
+                    ? DeviceTestPage::tr(
+                          "encoders answer: %1 / %2 ticks over %3 s; circle of %4 m at %5 / %6 rpm")
+                          .arg(odo.back().left_ticks)
+                          .arg(odo.back().right_ticks)
+                          .arg(traj.duration(), 0, 'f', 0)
+                          .arg(circleRadius(p.wheels, p.left_rpm, p.right_rpm), 0, 'f', 2)
+                          .arg(p.left_rpm)
+                          .arg(p.right_rpm)
+                    : DeviceTestPage::tr("the robot did not answer");
+          } else {
+            r.ok = false;
+            r.message = DeviceTestPage::tr(
+                "found on USB; this build has no live driver for it yet, so it cannot be "
+                "streamed (use the simulated devices)");
+          }
+          out.push_back(r);
+          progress.report(0.3 + 0.7 * double(i + 1) / chosen.size(), "testing");
+        }
+        return out;
+      },
+      [this, chosen](std::vector<TestResult>& results) {
+        for (const TestResult& r : results) {
+          passed_[r.row] = r.ok;
+          const int i = int(std::find(chosen.begin(), chosen.end(), r.row) - chosen.begin());
+          auto* res = new QTableWidgetItem(r.ok ? tr("passed") : tr("not tested"));
+          res->setForeground(r.ok ? QColor(30, 132, 73) : QColor(185, 119, 14));
+          table_->setItem(i, 1, res);
+          table_->setItem(i, 2, new QTableWidgetItem(r.message));
+          wizard_->context().log->info(
+              QStringLiteral("%1: %2").arg(table_->item(i, 0)->text(), r.message));
+        }
+        table_->resizeRowsToContents();
+      });
+}
+
+void DeviceTestPage::cleanupPage() {
+  tasks_->cancel();
+}
+
+bool DeviceTestPage::isComplete() const {
+  return !tasks_->busy();
+}
+
+bool DeviceTestPage::passed(int row) const {
+  auto it = passed_.find(row);
+  return it != passed_.end() && it->second;
+}
+
+}  // namespace headscan::studio

@@ -1,0 +1,263 @@
+#include "widgets/wizards/hausdorff_result_page.h"
+
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTextStream>
+#include <QVBoxLayout>
+
+#include "engine/compare/colormap.h"
+#include "widgets/colour_bar.h"
+#include "widgets/histogram_widget.h"
+#include "widgets/log_widget.h"
+#include "widgets/studio_settings.h"
+#include "widgets/task_runner.h"
+#include "widgets/task_status.h"
+#include "widgets/view3d.h"
+#include "widgets/wizards/hausdorff_wizard.h"
+
+namespace headscan::studio {
+
+HausdorffResultPage::HausdorffResultPage(HausdorffWizard* wizard)
+    : QWizardPage(wizard), wizard_(wizard) {
+  setTitle(tr("Distances"));
+  setSubTitle(tr(
+      "Blue is close, red is far. Finish adds the coloured mesh and its figures to the document."));
+  tasks_ = new TaskRunner(this);
+  auto* layout = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout();
+  view_ = new View3D(this);
+  view_->setObjectName(QStringLiteral("distanceView"));
+  bar_ = new ColourBar(this);
+  top->addWidget(view_, 1);
+  top->addWidget(bar_);
+  auto* side = new QVBoxLayout();
+  table_ = new QTableWidget(0, 5, this);
+  table_->setObjectName(QStringLiteral("figures"));
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->setVisible(false);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->setMinimumWidth(480);
+  side->addWidget(table_, 2);
+  histogram_ = new HistogramWidget(this);
+  side->addWidget(histogram_, 2);
+  status_ = new QLabel(this);
+  status_->setWordWrap(true);
+  side->addWidget(status_);
+  auto* buttons = new QHBoxLayout();
+  again_ = new QPushButton(tr("Compute again"), this);
+  export_ = new QPushButton(tr("Export report…"), this);
+  export_->setObjectName(QStringLiteral("exportReport"));
+  buttons->addWidget(again_);
+  buttons->addStretch(1);
+  buttons->addWidget(export_);
+  side->addLayout(buttons);
+  side->addWidget(new TaskStatus(tasks_, this));
+  top->addLayout(side, 1);
+  layout->addLayout(top);
+
+  connect(again_, &QPushButton::clicked, this, [this] { compute(); });
+  connect(export_, &QPushButton::clicked, this, [this] {
+    auto* settings = wizard_->context().settings;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export comparison report"),
+        settings->lastFolder(QStringLiteral("report")) + QStringLiteral("/comparison.json"),
+        tr("JSON report (*.json);;CSV table (*.csv)"));
+    if (!path.isEmpty() && exportReport(path))
+      settings->setLastFolder(QStringLiteral("report"), QFileInfo(path).absolutePath());
+  });
+  connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
+    status_->setText(tr("The comparison failed: %1").arg(m));
+    wizard_->context().log->error(tr("The comparison failed: %1").arg(m));
+  });
+  connect(tasks_, &TaskRunner::cancelled, this,
+          [this] { status_->setText(tr("Cancelled. Press Compute again to restart.")); });
+  connect(tasks_, &TaskRunner::finished, this, [this] {
+    again_->setEnabled(true);
+    export_->setEnabled(wizard_->state().result.has_value());
+    emit completeChanged();
+  });
+}
+
+void HausdorffResultPage::initializePage() {
+  if (wizard_->state().result)
+    showResult();
+  else
+    compute();
+}
+
+void HausdorffResultPage::cleanupPage() {
+  tasks_->cancel();
+}
+
+bool HausdorffResultPage::isComplete() const {
+  return !tasks_->busy() && wizard_->state().result.has_value();
+}
+
+bool HausdorffResultPage::compute() {
+  auto& s = wizard_->state();
+  auto a = s.a_aligned ? s.a_aligned : s.a;
+  auto b = s.b;
+  if (!a || !b) return false;
+  const compare::DistanceParams params = s.distance;
+  struct Out {
+    compare::ComparisonResult result;
+    std::shared_ptr<TriangleMesh> coloured;
+    compare::ColourRange range;
+  };
+  status_->setText(tr("Measuring distances…"));
+  again_->setEnabled(false);
+  export_->setEnabled(false);
+  s.result.reset();
+  table_->setRowCount(0);
+  return tasks_->run<Out>(
+      tr("Comparing"),
+      [a, b, params](const Progress& p) {
+        Out out;
+        out.result = compare::compareMeshes(*a, *b, params, p);
+        out.coloured = std::make_shared<TriangleMesh>(*a);
+        out.range = compare::colourRange(out.result.vertex_distance_a);
+        if (out.result.vertex_distance_a.size() == a->vertices.size())
+          compare::colourByDistance(*out.coloured, out.result.vertex_distance_a, out.range);
+        return out;
+      },
+      [this](Out& out) {
+        auto& st = wizard_->state();
+        st.result = std::move(out.result);
+        st.coloured = out.coloured;
+        st.range = out.range;
+        showResult();
+        for (const auto& w : st.result->warnings)
+          wizard_->context().log->warning(QString::fromStdString(w));
+      });
+}
+
+void HausdorffResultPage::showResult() {
+  const auto& s = wizard_->state();
+  if (!s.result) return;
+  const auto& r = *s.result;
+  const double k = s.to_mm;
+  view_->setOverlayMesh(QStringLiteral("distances"), s.coloured, Qt::white, 1.0, true);
+  view_->resetCamera();
+  bar_->setRange(s.range.lo * k, s.range.hi * k);
+  const auto& h = r.a_to_b.histogram;
+  histogram_->setData(h.counts, h.lower * k, h.bin_width * k, s.range.lo * k, s.range.hi * k);
+
+  table_->setHorizontalHeaderLabels(
+      {tr("Direction"), tr("Min (mm)"), tr("Max (mm)"), tr("Mean (mm)"), tr("RMS (mm)")});
+  auto num = [](double v) {
+    auto* item = new QTableWidgetItem(QLocale().toString(v, 'f', 3));
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return item;
+  };
+  auto addRow = [&](const QString& name, const compare::DistanceStats& d) {
+    const int row = table_->rowCount();
+    table_->insertRow(row);
+    table_->setItem(row, 0, new QTableWidgetItem(name));
+    table_->setItem(row, 1, num(d.min * k));
+    table_->setItem(row, 2, num(d.max * k));
+    table_->setItem(row, 3, num(d.mean * k));
+    table_->setItem(row, 4, num(d.rms * k));
+  };
+  addRow(tr("%1 → %2").arg(s.a_name, s.b_name), r.a_to_b.stats);
+  if (s.distance.both_directions) addRow(tr("%1 → %2").arg(s.b_name, s.a_name), r.b_to_a.stats);
+  const int row = table_->rowCount();
+  table_->insertRow(row);
+  auto* hn = new QTableWidgetItem(tr("Hausdorff"));
+  QFont bold = hn->font();
+  bold.setBold(true);
+  hn->setFont(bold);
+  table_->setItem(row, 0, hn);
+  auto* hv = num(r.hausdorff * k);
+  hv->setFont(bold);
+  table_->setItem(row, 2, hv);
+  const double pct = r.bbox_diagonal_a > 0 ? 100.0 * r.hausdorff / r.bbox_diagonal_a : 0.0;
+  table_->setItem(row, 3, new QTableWidgetItem(tr("%1% of A's diagonal").arg(pct, 0, 'f', 3)));
+  table_->setSpan(row, 3, 1, 2);
+  status_->setText(tr("%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5 mm.")
+                       .arg(r.a_to_b.stats.samples)
+                       .arg(r.b_to_a.stats.samples)
+                       .arg(r.a_to_b.stats.ignored + r.b_to_a.stats.ignored)
+                       .arg(s.range.lo * k, 0, 'f', 2)
+                       .arg(s.range.hi * k, 0, 'f', 2));
+  export_->setEnabled(true);
+}
+
+bool HausdorffResultPage::exportReport(const QString& path) {
+  const auto& s = wizard_->state();
+  if (!s.result) return false;
+  const auto& r = *s.result;
+  const double k = s.to_mm;
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+    wizard_->context().log->error(tr("%1: cannot be written (%2)").arg(path, file.errorString()));
+    return false;
+  }
+  auto stats = [k](const compare::DistanceStats& d) {
+    return QJsonObject{{QStringLiteral("samples"), qint64(d.samples)},
+                       {QStringLiteral("ignored"), qint64(d.ignored)},
+                       {QStringLiteral("min_mm"), d.min * k},
+                       {QStringLiteral("max_mm"), d.max * k},
+                       {QStringLiteral("mean_mm"), d.mean * k},
+                       {QStringLiteral("rms_mm"), d.rms * k}};
+  };
+  if (QFileInfo(path).suffix().toLower() == QLatin1String("json")) {
+    QJsonObject o;
+    o[QStringLiteral("mesh")] = s.a_name;
+    o[QStringLiteral("reference")] = s.b_name;
+    o[QStringLiteral("sampling")] =
+        QString::fromLatin1(compare::samplingName(s.distance.sampling.method));
+    o[QStringLiteral("a_to_b")] = stats(r.a_to_b.stats);
+    if (s.distance.both_directions) o[QStringLiteral("b_to_a")] = stats(r.b_to_a.stats);
+    o[QStringLiteral("hausdorff_mm")] = r.hausdorff * k;
+    o[QStringLiteral("bbox_diagonal_a_mm")] = r.bbox_diagonal_a * k;
+    o[QStringLiteral("bbox_diagonal_b_mm")] = r.bbox_diagonal_b * k;
+    if (s.alignment) {
+      const auto& t = s.alignment->transform;
+      QJsonArray m;
+      const Eigen::Matrix4d M = t.matrix();
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          m.append(M(i, j));
+      o[QStringLiteral("alignment")] = QJsonObject{
+          {QStringLiteral("coarse"), QString::fromStdString(s.alignment->coarse)},
+          {QStringLiteral("iterations"), s.alignment->iterations},
+          {QStringLiteral("converged"), s.alignment->converged},
+          {QStringLiteral("rms_point_to_plane_mm"), s.alignment->rms_point_to_plane * k},
+          {QStringLiteral("matrix_row_major"), m}};
+    }
+    QJsonArray counts;
+    for (auto c : r.a_to_b.histogram.counts)
+      counts.append(qint64(c));
+    o[QStringLiteral("histogram_a_to_b")] =
+        QJsonObject{{QStringLiteral("lower_mm"), r.a_to_b.histogram.lower * k},
+                    {QStringLiteral("bin_width_mm"), r.a_to_b.histogram.bin_width * k},
+                    {QStringLiteral("counts"), counts}};
+    file.write(QJsonDocument(o).toJson());
+  } else {
+    QTextStream out(&file);
+    out << "direction,samples,min_mm,max_mm,mean_mm,rms_mm\n";
+    auto line = [&](const QString& name, const compare::DistanceStats& d) {
+      out << name << ',' << d.samples << ',' << QString::number(d.min * k, 'f', 6) << ','
+          << QString::number(d.max * k, 'f', 6) << ',' << QString::number(d.mean * k, 'f', 6) << ','
+          << QString::number(d.rms * k, 'f', 6) << '\n';
+    };
+    line(QStringLiteral("A->B"), r.a_to_b.stats);
+    if (s.distance.both_directions) line(QStringLiteral("B->A"), r.b_to_a.stats);
+    out << "hausdorff,," << QString::number(r.hausdorff * k, 'f', 6) << ",,,\n";
+  }
+  wizard_->context().log->info(tr("Comparison report written to %1").arg(path));
+  return true;
+}
+
+}  // namespace headscan::studio

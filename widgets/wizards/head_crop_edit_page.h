@@ -1,0 +1,66 @@
+#pragma once
+// Head crop wizard, page 2: the selection on the mesh and its edits. The
+// kept part is drawn in colour, the rest faded, the plane translucent and
+// the prism as lines. Each spin box change is an undoable edit and re-crops
+// on a worker (a change during a crop is applied when that crop ends).
+
+#include <QWizardPage>
+#include <memory>
+
+#include "widgets/wizards/head_crop_wizard.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+
+namespace headscan::studio {
+
+class TaskRunner;
+class View3D;
+
+class HeadCropEditPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit HeadCropEditPage(HeadCropWizard* wizard);
+  void initializePage() override;
+  void cleanupPage() override;
+  bool isComplete() const override;
+
+  /// Sets the adjustment as an undoable edit (what the spin boxes do).
+  void edit(const CropAdjustment& adjustment, int field);
+  /// Applies an adjustment without an undo entry (the undo commands call it).
+  void apply(const CropAdjustment& adjustment);
+  /// Back to the automatic selection (undoable).
+  void reset();
+
+  QDoubleSpinBox* planeHeight() const { return height_; }
+  TaskRunner* tasks() const { return tasks_; }
+  View3D* view() const { return view_; }
+  bool planeFrame() const;
+
+ private:
+  void recrop();
+  void showSelection();
+  void syncSpins();
+
+  HeadCropWizard* wizard_;
+  View3D* view_;
+  QDoubleSpinBox* height_;
+  QDoubleSpinBox* tilt_x_;
+  QDoubleSpinBox* tilt_y_;
+  QDoubleSpinBox* bottom_;
+  QDoubleSpinBox* top_;
+  QDoubleSpinBox* scale_;
+  QDoubleSpinBox* shift_x_;
+  QDoubleSpinBox* shift_y_;
+  QCheckBox* plane_frame_;
+  QLabel* report_;
+  TaskRunner* tasks_;
+  bool dirty_ = false;
+  bool syncing_ = false;
+  std::shared_ptr<const TriangleMesh> plane_frame_mesh_;
+  friend class HeadCropWizard;
+};
+
+}  // namespace headscan::studio

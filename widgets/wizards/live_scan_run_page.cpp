@@ -1,0 +1,250 @@
+#include "widgets/wizards/live_scan_run_page.h"
+
+#include <QElapsedTimer>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPointer>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <cmath>
+#include <set>
+
+#include "devices/sim/simulator.h"
+#include "engine/core/error.h"
+#include "engine/fusion/kinect_fusion.h"
+#include "engine/fusion/tsdf_volume.h"
+#include "widgets/log_widget.h"
+#include "widgets/task_runner.h"
+#include "widgets/task_status.h"
+#include "widgets/wizards/live_scan_wizard.h"
+
+namespace headscan::studio {
+
+namespace {
+/// Depth as grey levels over the Kinect's near range (0.5 to 1.5 m), black where none.
+QImage depthImage(const DepthImage& d) {
+  QImage img(d.width(), d.height(), QImage::Format_Grayscale8);
+  for (int v = 0; v < d.height(); ++v) {
+    uchar* row = img.scanLine(v);
+    for (int u = 0; u < d.width(); ++u) {
+      const double m = d.metres(u, v);
+      row[u] = m <= 0 ? 0 : static_cast<uchar>(std::clamp(255.0 - (m - 0.5) * 200.0, 30.0, 255.0));
+    }
+  }
+  return img;
+}
+
+/// The raycast model shaded by its normals against a light at the camera.
+QImage modelImage(const fusion::PointMap& normals, const Pose& pose) {
+  QImage img(normals.width, normals.height, QImage::Format_RGB32);
+  const Eigen::Vector3f view = pose.linear().col(2).cast<float>();
+  for (int v = 0; v < normals.height; ++v) {
+    auto* row = reinterpret_cast<QRgb*>(img.scanLine(v));
+    for (int u = 0; u < normals.width; ++u) {
+      const Eigen::Vector3f& n = normals(u, v);
+      if (!fusion::isValid(n)) {
+        row[u] = qRgb(30, 34, 40);
+        continue;
+      }
+      const float s = std::clamp(-n.dot(view), 0.0f, 1.0f);
+      row[u] = qRgb(int(60 + 180 * s), int(58 + 170 * s), int(55 + 150 * s));
+    }
+  }
+  return img;
+}
+}  // namespace
+
+LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
+  setTitle(tr("Scanning"));
+  setSubTitle(tr("Left: the depth image. Right: the model as fused so far, seen from the camera."));
+  tasks_ = new TaskRunner(this);
+  preview_mutex_ = std::make_shared<std::mutex>();
+  preview_ = std::make_shared<ScanPreview>();
+  preview_pending_ = std::make_shared<std::atomic<bool>>(false);
+  auto* layout = new QVBoxLayout(this);
+  auto* images = new QGridLayout();
+  auto caption = [this](const QString& t) {
+    auto* l = new QLabel(t, this);
+    l->setAlignment(Qt::AlignCenter);
+    return l;
+  };
+  images->addWidget(caption(tr("Depth")), 0, 0);
+  images->addWidget(caption(tr("Model (raycast)")), 0, 1);
+  depth_ = new QLabel(this);
+  model_ = new QLabel(this);
+  for (QLabel* l : {depth_, model_}) {
+    l->setMinimumSize(384, 318);
+    l->setAlignment(Qt::AlignCenter);
+    l->setStyleSheet(QStringLiteral("background: #1e2228;"));
+    l->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  }
+  images->addWidget(depth_, 1, 0);
+  images->addWidget(model_, 1, 1);
+  layout->addLayout(images, 1);
+  auto* bar = new QHBoxLayout();
+  tracking_ = new QLabel(this);
+  tracking_->setObjectName(QStringLiteral("trackingState"));
+  tracking_->setMinimumWidth(160);
+  status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("scanStatus"));
+  start_ = new QPushButton(tr("Start"), this);
+  stop_ = new QPushButton(tr("Stop and build the mesh"), this);
+  stop_->setEnabled(false);
+  bar->addWidget(tracking_);
+  bar->addWidget(status_, 1);
+  bar->addWidget(start_);
+  bar->addWidget(stop_);
+  layout->addLayout(bar);
+  layout->addWidget(new TaskStatus(tasks_, this));
+  connect(start_, &QPushButton::clicked, this, [this] { start(); });
+  connect(stop_, &QPushButton::clicked, this, &LiveScanRunPage::stop);
+  connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
+    status_->setText(tr("The scan failed: %1").arg(m));
+    wizard_->context().log->error(tr("The scan failed: %1").arg(m));
+  });
+  connect(tasks_, &TaskRunner::cancelled, this,
+          [this] { status_->setText(tr("Scan cancelled; nothing kept.")); });
+  connect(tasks_, &TaskRunner::finished, this, [this] {
+    start_->setEnabled(true);
+    stop_->setEnabled(false);
+    emit completeChanged();
+  });
+}
+
+void LiveScanRunPage::initializePage() {
+  wizard_->mesh.reset();
+  status_->setText(tr("Press Start."));
+  tracking_->clear();
+}
+
+void LiveScanRunPage::cleanupPage() {
+  tasks_->cancel();
+}
+
+bool LiveScanRunPage::isComplete() const {
+  return !tasks_->busy() && wizard_->mesh != nullptr;
+}
+
+void LiveScanRunPage::stop() {
+  if (stop_flag_) stop_flag_->store(true);
+}
+
+bool LiveScanRunPage::start() {
+  if (tasks_->busy()) return false;
+  const LiveScanSettings settings = wizard_->settings();
+  stop_flag_ = std::make_shared<std::atomic<bool>>(false);
+  auto stopFlag = stop_flag_;
+  auto mutex = preview_mutex_;
+  auto preview = preview_;
+  auto pending = preview_pending_;
+  QPointer<LiveScanRunPage> self(this);
+  shown_ = 0;
+  wizard_->mesh.reset();
+  start_->setEnabled(false);
+  stop_->setEnabled(true);
+  status_->setText(tr("Preparing the simulator…"));
+  return tasks_->run<std::shared_ptr<TriangleMesh>>(
+      tr("Scanning"),
+      [settings, stopFlag, mutex, preview, pending, self](const Progress& progress) {
+        sim::SimulationOptions options;
+        options.scene = settings.seated ? sim::SceneKind::Seated : sim::SceneKind::Table;
+        options.frames = settings.frames;
+        options.seed = settings.seed;
+        sim::SubjectChoice subject = sim::loadSubject(options, progress.sub(0, 0.05));
+        sim::ScanSimulation simulation(options, std::move(subject.mesh), subject.head_height_m,
+                                       subject.source);
+        sim::SimulatedKinect camera(simulation);
+        fusion::FusionParams params;
+        params.volume.resolution = settings.resolution;
+        params.volume.voxel_size_m = settings.voxel_mm / 1000.0;
+        params.volume.origin_m =
+            fusion::volumeOriginForCentre(params.volume, simulation.scene().look_target);
+        params.pose.icp_weight = settings.icp_weight;
+        params.pose.hardware_weight = 1.0 - settings.icp_weight;
+        fusion::KinectFusion kf(params, camera.intrinsics());
+        const Eigen::Vector3d centre = simulation.scene().look_target;
+        std::set<int> sectors;
+        QElapsedTimer clock;
+        clock.start();
+        const int total = simulation.frameCount();
+        int done = 0;
+        while (auto frame = camera.next()) {
+          progress.checkCancelled();
+          if (stopFlag->load()) break;
+          if (done == 0 && frame->ground_truth) kf.setInitialPose(*frame->ground_truth);
+          // The simulator's hardware pose is its ground truth: the fusion
+          // still weighs it against ICP as it would IMU and odometry.
+          const fusion::FrameResult r =
+              kf.processFrame(frame->depth, frame->ground_truth, frame->index);
+          ++done;
+          const Eigen::Vector3d c = r.pose.translation() - centre;
+          sectors.insert(int(std::floor((std::atan2(c.y(), c.x()) + M_PI) / (M_PI / 18))) % 36);
+          progress.sub(0.05, 0.95).report(double(done) / total, "fusing frames");
+          // Only build images when the GUI has taken the previous ones.
+          if (!pending->exchange(true)) {
+            ScanPreview p;
+            p.depth = depthImage(frame->depth);
+            p.model = modelImage(kf.modelNormals(), kf.modelPose());
+            p.frame = done;
+            p.frames = total;
+            p.fps = done / std::max(1e-3, clock.elapsed() / 1000.0);
+            p.state = static_cast<int>(r.record.state);
+            p.coverage = sectors.size() / 36.0;
+            {
+              std::lock_guard lock(*mutex);
+              *preview = std::move(p);
+            }
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self] {
+                  if (self) self->showPreview();
+                },
+                Qt::QueuedConnection);
+          }
+        }
+        progress.report(0.95, "extracting the mesh");
+        auto mesh = std::make_shared<TriangleMesh>(
+            fusion::extractMesh(kf.volume(), progress.sub(0.95, 1.0)));
+        if (mesh->empty())
+          throw InputError(std::string("scan"), "the fused volume holds no surface");
+        return mesh;
+      },
+      [this](std::shared_ptr<TriangleMesh>& mesh) {
+        wizard_->mesh = mesh;
+        status_->setText(
+            tr("Done: %1 frames fused, mesh of %2 triangles. Finish adds it to the document.")
+                .arg(shown_)
+                .arg(mesh->faces.size()));
+      });
+}
+
+void LiveScanRunPage::showPreview() {
+  ScanPreview p;
+  {
+    std::lock_guard lock(*preview_mutex_);
+    p = *preview_;
+  }
+  preview_pending_->store(false);
+  shown_ = p.frame;
+  depth_->setPixmap(QPixmap::fromImage(p.depth).scaled(depth_->size(), Qt::KeepAspectRatio,
+                                                       Qt::SmoothTransformation));
+  model_->setPixmap(QPixmap::fromImage(p.model).scaled(model_->size(), Qt::KeepAspectRatio,
+                                                       Qt::SmoothTransformation));
+  static const char* colours[] = {"#1e8449", "#c0392b", "#b9770e", "#7f8c8d"};
+  const QString names[] = {tr("Tracking: good"), tr("Tracking: LOST"), tr("Tracking: recovered"),
+                           tr("Frame rejected")};
+  const int s = std::clamp(p.state, 0, 3);
+  tracking_->setText(names[s]);
+  tracking_->setStyleSheet(
+      QStringLiteral(
+          "QLabel { color: white; background: %1; padding: 3px 8px; border-radius: 3px; }")
+          .arg(QString::fromLatin1(colours[s])));
+  status_->setText(tr("Frame %1 of %2 · %3 frames/s · loop covered %4%")
+                       .arg(p.frame)
+                       .arg(p.frames)
+                       .arg(p.fps, 0, 'f', 1)
+                       .arg(p.coverage * 100, 0, 'f', 0));
+}
+
+}  // namespace headscan::studio

@@ -1,0 +1,37 @@
+#include "widgets/wizards/live_scan_wizard.h"
+
+#include "widgets/document.h"
+#include "widgets/log_widget.h"
+#include "widgets/undo_commands.h"
+#include "widgets/wizards/live_scan_run_page.h"
+#include "widgets/wizards/live_scan_setup_page.h"
+
+namespace headscan::studio {
+
+LiveScanWizard::LiveScanWizard(const StudioContext& context, QWidget* parent)
+    : QWizard(parent), context_(context) {
+  setObjectName(QStringLiteral("liveScanWizard"));
+  setWindowTitle(tr("Live scan"));
+  setup_ = new LiveScanSetupPage(this);
+  run_ = new LiveScanRunPage(this);
+  setPage(SetupPage, setup_);
+  setPage(RunPage, run_);
+  resize(1280, 800);
+}
+
+LiveScanWizard::~LiveScanWizard() = default;
+
+void LiveScanWizard::accept() {
+  if (mesh) {
+    Layer layer;
+    layer.kind = LayerKind::Mesh;
+    layer.name = tr("Scan (%1 frames)").arg(settings_.frames);
+    layer.mesh = mesh;
+    layer.colour = QColor(205, 200, 190);
+    context_.document->undoStack()->push(new AddLayerCommand(context_.document, layer));
+    context_.log->info(tr("Scan added: %1 triangles").arg(mesh->faces.size()));
+  }
+  QWizard::accept();
+}
+
+}  // namespace headscan::studio
