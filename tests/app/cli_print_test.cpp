@@ -42,7 +42,9 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
-    x.dir = test::scratchDir("cli_print");
+    // One folder per test: ctest runs the tests of this file in parallel processes.
+    x.dir = test::scratchDir(std::string("cli_print_") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const auto s = test::makeTableScene(test::testBust());
     x.scene = x.dir / "scene.ply";
     writeMesh(x.scene, s.mesh);
