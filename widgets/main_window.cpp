@@ -154,7 +154,11 @@ MainWindow::MainWindow(std::unique_ptr<StudioSettings> settings, QWidget* parent
          "bust (Ctrl+B)."));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The document (a child) outlives this class's members; its undo stack
+  // signals on destruction must not reach retranslateUndo().
+  doc_->undoStack()->disconnect(this);
+}
 
 StudioContext MainWindow::context() const {
   return {doc_, settings_.get(), log_};

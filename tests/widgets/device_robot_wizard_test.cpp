@@ -3,6 +3,7 @@
 // loop (13/16 rpm on the simulated robot: odometry and IMU paths, loop
 // closure after one turn, stop and emergency stop).
 
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QTableWidget>
 
