@@ -1,5 +1,6 @@
 #include "engine/compare/sampling.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
