@@ -11,17 +11,29 @@ namespace headscan::cli {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
-void onSigint(int) { g_interrupted.store(true); }
+void onSigint(int) {
+  g_interrupted.store(true);
+}
 }  // namespace
 
-bool interruptRequested() { return g_interrupted.load(); }
+bool interruptRequested() {
+  return g_interrupted.load();
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
 
 Console::Console(bool json, bool quiet)
     : json_(json), quiet_(quiet), tty_(::isatty(STDERR_FILENO) != 0) {
   std::signal(SIGINT, onSigint);
 }
 
-Console::~Console() { finishProgress(); }
+Console::~Console() {
+  finishProgress();
+}
 
 void Console::result(const nlohmann::json& value) {
   finishProgress();
@@ -69,7 +81,8 @@ void Console::report(double fraction, std::string_view stage) {
   }
   if (!tty_) {
     // Logs and CI: a line when a stage starts and at every 25%, no carriage returns.
-    if (newStage || percent / 25 != lastPercent_ / 25) std::cerr << stage_ << ": " << percent << "%\n";
+    if (newStage || percent / 25 != lastPercent_ / 25)
+      std::cerr << stage_ << ": " << percent << "%\n";
     lastPercent_ = percent;
     return;
   }
@@ -81,12 +94,14 @@ void Console::report(double fraction, std::string_view stage) {
   const double seconds = std::chrono::duration<double>(now - stageStart_).count();
   char tail[64];
   std::snprintf(tail, sizeof tail, "] %3d%%  %.1f s", percent, seconds);
-  std::cerr << '\r' << stage_ << " [" << std::string(filled, '#') << std::string(kWidth - filled, '.')
-            << tail << std::flush;
+  std::cerr << '\r' << stage_ << " [" << std::string(filled, '#')
+            << std::string(kWidth - filled, '.') << tail << std::flush;
   barOpen_ = true;
 }
 
-bool Console::cancelled() const { return interruptRequested(); }
+bool Console::cancelled() const {
+  return interruptRequested();
+}
 
 void Console::finishProgress() {
   std::lock_guard lock(mutex_);

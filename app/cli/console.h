@@ -44,6 +44,9 @@ class Console : public ProgressSink {
   std::chrono::steady_clock::time_point stageStart_{};
 };
 
+/// `v` with `digits` decimals, for the numbers verbs print to people.
+std::string fixed(double v, int digits);
+
 /// True once SIGINT arrived; long verbs stop cleanly at the next progress poll.
 bool interruptRequested();
 

@@ -19,12 +19,6 @@ namespace headscan::cli {
 
 namespace {
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 // "ax ay az bx by bz" per line; '#' starts a comment.
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> readPairs(const std::string& file) {
   std::ifstream in(file);

@@ -23,12 +23,6 @@ namespace headscan::cli {
 
 namespace {
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 // Forwards progress to the console with the live frame rate in the stage
 // name (refreshed once a second), and the console's cancel flag back.
 class RateProgress final : public ProgressSink {

@@ -24,9 +24,7 @@ namespace headscan::cli {
 namespace {
 
 std::string mm(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
+  return fixed(v, 1);
 }
 
 class RunVerb : public Verb {

@@ -13,12 +13,6 @@ namespace headscan::cli {
 
 namespace {
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 class SessionInfoVerb : public Verb {
  public:
   std::string name() const override { return "session-info"; }
