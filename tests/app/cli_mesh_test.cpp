@@ -15,7 +15,7 @@ namespace {
 
 TEST(CliMeshTest, MeshInfoOnIgea) {
   const auto igea = test::dataDir() / "heads" / "igea.ply";
-  if (!std::filesystem::exists(igea)) GTEST_SKIP();
+  if (!std::filesystem::exists(igea)) FAIL() << "missing " << igea;
   const auto r = test::runCli("mesh-info '" + igea.string() + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

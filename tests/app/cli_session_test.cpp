@@ -83,7 +83,7 @@ TEST(CliSessionInfo, TextModeIsReadable) {
 
 TEST(CliSessionInfo, TumTeddyReportsMissingListedFrames) {
   const auto dir = test::dataDir() / "rgbd" / "tum_fr3_teddy";
-  if (!std::filesystem::exists(dir / "depth.txt")) GTEST_SKIP() << "no real data at " << dir;
+  if (!std::filesystem::exists(dir / "depth.txt")) FAIL() << "no real data at " << dir;
   const auto r = test::runCli("session-info '" + dir.string() + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

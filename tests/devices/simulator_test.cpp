@@ -79,7 +79,7 @@ TEST(Simulator, EverySceneKeepsTheBustFullyInView) {
 
 TEST(Simulator, RealHeadScansStayInViewToo) {
   const auto file = test::dataDir() / "heads" / "max-planck.obj";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  if (!std::filesystem::exists(file)) FAIL() << "no " << file;
   SimulationOptions o;
   o.subject_file = file;
   o.subject_height_m = 0.30;

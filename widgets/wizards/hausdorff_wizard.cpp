@@ -16,9 +16,10 @@
 // studio had only a PCL library to offer (link error). This instantiation
 // provides it until that file includes <Eigen/Geometry>.
 using HeadscanVec3dDifference =
-    Eigen::CwiseBinaryOp<Eigen::internal::scalar_difference_op<double, double>, const Eigen::Vector3d,
-                         const Eigen::Vector3d>;
-template Eigen::MatrixBase<HeadscanVec3dDifference>::cross_product_return_type<HeadscanVec3dDifference>::type
+    Eigen::CwiseBinaryOp<Eigen::internal::scalar_difference_op<double, double>,
+                         const Eigen::Vector3d, const Eigen::Vector3d>;
+template Eigen::MatrixBase<HeadscanVec3dDifference>::cross_product_return_type<
+    HeadscanVec3dDifference>::type
 Eigen::MatrixBase<HeadscanVec3dDifference>::cross<HeadscanVec3dDifference>(
     const Eigen::MatrixBase<HeadscanVec3dDifference>&) const;
 

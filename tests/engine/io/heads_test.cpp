@@ -26,7 +26,7 @@ class HeadsTest : public ::testing::TestWithParam<HeadCase> {};
 TEST_P(HeadsTest, LoadsWithDocumentedCounts) {
   const HeadCase c = GetParam();
   const auto path = test::dataDir() / "heads" / c.file;
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "missing " << path;
+  if (!std::filesystem::exists(path)) FAIL() << "missing " << path;
   MeshReadReport report;
   const TriangleMesh m = readMesh(path, &report);
   EXPECT_EQ(m.vertices.size(), c.vertices);
@@ -52,7 +52,7 @@ INSTANTIATE_TEST_SUITE_P(Heads, HeadsTest,
 
 TEST(HeadsTest, MannequinKeepsColoursAndNormals) {
   const auto path = test::dataDir() / "heads" / "mannequin.ply";
-  if (!std::filesystem::exists(path)) GTEST_SKIP();
+  if (!std::filesystem::exists(path)) FAIL() << "missing " << path;
   const TriangleMesh m = readMesh(path);
   ASSERT_TRUE(m.hasNormals());
   ASSERT_TRUE(m.hasColors());
@@ -76,7 +76,7 @@ TEST(HeadsTest, MannequinKeepsColoursAndNormals) {
 
 TEST(HeadsTest, IgeaTriangleStripsDecodeToAnOrientedSurface) {
   const auto path = test::dataDir() / "heads" / "igea.ply";
-  if (!std::filesystem::exists(path)) GTEST_SKIP();
+  if (!std::filesystem::exists(path)) FAIL() << "missing " << path;
   const TriangleMesh m = readMesh(path);
   EXPECT_EQ(m.vertices.size(), 134345u);
   // About 268k triangles: twice the vertices of a disc-like surface.

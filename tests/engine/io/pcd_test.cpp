@@ -93,7 +93,7 @@ std::size_t countFinite(const std::filesystem::path& file) {
 
 TEST(PcdTest, EveryTestCloudLoadsWithItsFinitePoints) {
   const auto root = test::dataDir() / "pointclouds" / "pcl_test";
-  if (!std::filesystem::exists(root)) GTEST_SKIP() << "missing " << root;
+  if (!std::filesystem::exists(root)) FAIL() << "missing " << root;
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     if (entry.path().extension() != ".pcd") continue;
@@ -115,7 +115,7 @@ TEST(PcdTest, EveryTestCloudLoadsWithItsFinitePoints) {
 
 TEST(PcdTest, ColourAndNormalsComeThrough) {
   const auto root = test::dataDir() / "pointclouds" / "pcl_test";
-  if (!std::filesystem::exists(root)) GTEST_SKIP();
+  if (!std::filesystem::exists(root)) FAIL() << "missing " << root;
   const PointCloud milk = readPointCloud(root / "milk_color.pcd");
   ASSERT_TRUE(milk.hasColors());
   std::size_t nonBlack = 0;

@@ -195,7 +195,8 @@ TEST(PlyTest, PointCloudPlyAndDetection) {
   // Detection reads only the header: a cloud larger than what it reads
   // (64 KiB) is still recognised.
   PointCloud big;
-  for (int i = 0; i < 20000; ++i) big.points.emplace_back(static_cast<float>(i), 0.0f, 1.0f);
+  for (int i = 0; i < 20000; ++i)
+    big.points.emplace_back(static_cast<float>(i), 0.0f, 1.0f);
   writePointCloud(dir / "big.ply", big);
   ASSERT_GT(std::filesystem::file_size(dir / "big.ply"), 200000u);
   EXPECT_TRUE(isPointCloudFile(dir / "big.ply"));

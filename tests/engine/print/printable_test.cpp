@@ -194,7 +194,7 @@ TEST(Printable, BadInputIsRefused) {
 }
 
 TEST(PrintExport, StlPassesAdmeshAndPrusaSlicerAndSlices) {
-  if (!slicerAvailable()) GTEST_SKIP() << "prusa-slicer not installed";
+  if (!slicerAvailable()) FAIL() << "prusa-slicer not installed (scripts/install-deps installs it)";
   const PrinterProfile printer = findPrinterProfile("prusa-mk4");
   const TriangleMesh& in = selectedBust();
   // Small, so that slicing stays short: 40 mm high.

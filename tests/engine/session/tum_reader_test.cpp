@@ -80,7 +80,7 @@ class TumTeddy : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!std::filesystem::exists(teddy() / "depth.txt"))
-      GTEST_SKIP() << "real data not found at " << teddy();
+      FAIL() << "real data not found at " << teddy();
   }
 };
 

@@ -228,7 +228,7 @@ long admeshField(const std::string& report, const std::string& label, int column
 
 TEST(ProceduralBust, AdmeshFindsNothingToFix) {
   if (std::system("command -v admesh > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "admesh not installed";
+    FAIL() << "admesh not installed (scripts/install-deps installs it)";
   const auto dir = test::scratchDir("bust_admesh");
   const auto stl = dir / "bust.stl";
   // The way make-head writes it for a printer: binary STL in millimetres.
