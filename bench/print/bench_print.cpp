@@ -10,8 +10,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "engine/io/mesh_io.h"
 #include "engine/io/mesh_stats.h"
@@ -24,6 +28,54 @@ namespace {
 double seconds(std::chrono::steady_clock::time_point a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
 }
+
+// Wall time between changes of the stage name makePrintable reports: where
+// the post-processing time goes.
+class StageClock final : public ProgressSink {
+ public:
+  void report(double, std::string_view stage) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (stage == current_) return;
+    close(now);
+    current_ = std::string(stage);
+    since_ = now;
+    sinceCpu_ = std::clock();
+  }
+  void stop() { close(std::chrono::steady_clock::now()); }
+  std::string summary() const {
+    std::string s;
+    char buf[96];
+    for (const auto& [name, t] : stages_) {
+      std::snprintf(buf, sizeof buf, "%s%s %.3f s (cpu %.3f s)", s.empty() ? "" : ", ",
+                    name.c_str(), t.wall, t.cpu);
+      s += buf;
+    }
+    return s;
+  }
+
+ private:
+  void close(std::chrono::steady_clock::time_point now) {
+    if (current_.empty()) return;
+    const Times t{std::chrono::duration<double>(now - since_).count(),
+                  double(std::clock() - sinceCpu_) / CLOCKS_PER_SEC};
+    for (auto& [name, sum] : stages_)
+      if (name == current_) {
+        sum.wall += t.wall;
+        sum.cpu += t.cpu;
+        current_.clear();
+        return;
+      }
+    stages_.emplace_back(current_, t);
+    current_.clear();
+  }
+  std::string current_;
+  struct Times {
+    double wall, cpu;  // cpu: processor time of all threads, less sensitive to load
+  };
+  std::chrono::steady_clock::time_point since_;
+  std::clock_t sinceCpu_ = 0;
+  std::vector<std::pair<std::string, Times>> stages_;
+};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,6 +105,7 @@ int main(int argc, char** argv) {
   for (int hollow = 0; hollow <= 1; ++hollow) {
     double best = 1e30, bestRepair = 0, bestWrite = 0;
     std::size_t tris = 0;
+    std::string stages;
     bool watertight = false;
     for (int k = 0; k < repeat; ++k) {
       PrintableParams p;
@@ -61,9 +114,11 @@ int main(int argc, char** argv) {
         p.wall_thickness = 0.01;
         p.drain_hole_diameter = 0.012;
       }
+      StageClock clock;
       const auto t0 = std::chrono::steady_clock::now();
-      const TriangleMesh m = makePrintable(open, p);
+      const TriangleMesh m = makePrintable(open, p, nullptr, Progress(&clock));
       const double tr = seconds(t0);
+      clock.stop();
       const auto t1 = std::chrono::steady_clock::now();
       MeshWriteOptions w;
       w.scale = 1000;
@@ -75,12 +130,14 @@ int main(int argc, char** argv) {
         bestWrite = tw;
         tris = m.faces.size();
         watertight = computeMeshStats(m).watertight;
+        stages = clock.summary();
       }
     }
     std::printf(
         "%s: %.3f s (repair %.3f s, STL %.3f s), %zu triangles, watertight %s, best of %d\n",
         hollow ? "hollow 10 mm" : "solid", best, bestRepair, bestWrite, tris,
         watertight ? "yes" : "no", repeat);
+    std::printf("  stages: %s\n", stages.c_str());
   }
   std::filesystem::remove(out);
   return 0;

@@ -8,6 +8,6 @@ headscan_engine_stage(print
     slicer.cpp
     upload.cpp
   DEPS headscan::engine_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS CURL::libcurl headscan::engine_io headscan::engine_meshing)
+  PRIVATE_DEPS CURL::libcurl headscan::engine_io headscan::engine_meshing TBB::tbb)
 target_compile_definitions(headscan_engine_print PRIVATE
   HEADSCAN_PRINTERS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/printers")
