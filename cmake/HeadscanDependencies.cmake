@@ -47,6 +47,22 @@ find_package(PkgConfig QUIET)
 headscan_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
 pkg_check_modules(LIBUSB QUIET IMPORTED_TARGET libusb-1.0)
 headscan_require(LIBUSB_FOUND libusb-1.0-0-dev "libusb 1.0")
+pkg_check_modules(HEADSCAN_OPENNI2 QUIET IMPORTED_TARGET libopenni2)
+headscan_require(HEADSCAN_OPENNI2_FOUND libopenni2-dev "OpenNI2 (depth cameras: Kinect v1, Asus Xtion, Orbbec)")
+# Kinect v2: optional. libfreenect2 is not packaged by Debian; docs/recording.md
+# says how to build it. Without it, `--camera kinect2` says so and how to get it.
+option(HEADSCAN_WITH_KINECT2 "Use libfreenect2 for the Kinect v2 when it is found" ON)
+set(HEADSCAN_HAVE_FREENECT2 OFF)
+if(HEADSCAN_WITH_KINECT2)
+  find_package(freenect2 QUIET)
+  if(freenect2_FOUND)
+    set(HEADSCAN_HAVE_FREENECT2 ON)
+    message(STATUS "headscan: Kinect v2 support with libfreenect2 ${freenect2_VERSION}")
+  else()
+    message(STATUS "headscan: libfreenect2 not found, building without Kinect v2 support "
+                   "(docs/recording.md: build it and pass -Dfreenect2_DIR=<prefix>/lib/cmake/freenect2)")
+  endif()
+endif()
 
 if(HEADSCAN_BUILD_GUI)
   find_package(Qt5 5.15 QUIET COMPONENTS Core Gui Widgets Concurrent Test LinguistTools)

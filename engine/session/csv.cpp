@@ -246,4 +246,14 @@ bool isSafeRelativePath(std::string_view file) {
   return true;
 }
 
+bool isGapStreamName(std::string_view name) {
+  if (name.empty() || name.size() > 32) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 }  // namespace headscan::session_detail

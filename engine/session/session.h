@@ -7,6 +7,7 @@
 //   depth/000000.png ...   16-bit PNG depth, units per `depth_units_per_metre`
 //   imu.csv                t,gx,gy,gz,ax,ay,az,mx,my,mz  (rad/s, m/s^2, uT)
 //   odometry.csv           t,left_ticks,right_ticks
+//   gaps.csv               stream,t_start_s,t_end_s,reason (optional: stretches lost)
 //   groundtruth/poses.txt  frame-indexed T_world_camera (optional)
 //   groundtruth/subject.ply, groundtruth/visible.ply (simulator, optional)
 //   estimated/poses.txt    written by `reconstruct` (optional)
@@ -58,6 +59,17 @@ struct OdometrySample {
   double t = 0;                 // seconds, sensor-board clock, as ImuSample::t
   std::int64_t left_ticks = 0;  // cumulative encoder counts
   std::int64_t right_ticks = 0;
+};
+
+/// A stretch of a stream with no samples because something went wrong (a
+/// corrupted or dropped message, a stall, an unplug, a full recorder queue).
+/// Times are on the stream's own clock: the board clock for "imu" and
+/// "odometry" (as ImuSample::t), the session clock for "depth".
+struct GapRecord {
+  std::string stream;  // "imu", "odometry", "depth", ...: letters, digits, '_' or '-'
+  double t_start = 0;  // last good sample before the gap
+  double t_end = 0;    // first good sample after it (t_start when it never resumed)
+  std::string reason;  // "crc", "sequence", "stall", "disconnect", "queue-full", ...
 };
 
 struct FrameRecord {
@@ -125,6 +137,9 @@ class Session {
 
   const std::vector<ImuSample>& imu() const { return imu_; }
   const std::vector<OdometrySample>& odometry() const { return odometry_; }
+  /// gaps.csv, in time order; a gap reported twice (first open, then with its
+  /// end) appears once, with the later end. Empty for sessions without the file.
+  const std::vector<GapRecord>& gaps() const { return gaps_; }
 
   bool hasGroundTruth() const { return !groundTruth_.empty(); }
   /// Ground-truth T_world_camera for frame i (TUM: nearest-time association).
@@ -157,6 +172,7 @@ class Session {
   std::vector<FrameRecord> frames_;
   std::vector<ImuSample> imu_;
   std::vector<OdometrySample> odometry_;
+  std::vector<GapRecord> gaps_;
   std::map<int, Pose> groundTruth_;
   std::map<int, Pose> estimated_;
   std::vector<TrackingRecord> tracking_;
@@ -190,6 +206,10 @@ class SessionWriter {
   /// non-finite values or when an earlier background write failed.
   void addImu(const ImuSample& sample);
   void addOdometry(const OdometrySample& sample);
+  /// Buffered like the samples (gaps.csv, created at the first gap).
+  /// @throws InputError for non-finite times, t_end < t_start, or a stream
+  /// name that is empty or not letters, digits, '_' and '-'.
+  void addGap(const GapRecord& gap);
   /// `frame` is the index addFrame returned. Buffered like the samples.
   void addGroundTruthPose(int frame, const Pose& T_world_camera);
 

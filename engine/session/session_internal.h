@@ -93,6 +93,8 @@ void writeManifestFile(const std::filesystem::path& file, const SessionManifest&
 
 /// Frame files: relative paths inside the session, without "..".
 bool isSafeRelativePath(std::string_view file);
+/// gaps.csv stream names: non-empty, at most 32 of [A-Za-z0-9_-].
+bool isGapStreamName(std::string_view name);
 
 }  // namespace headscan::session_detail
 

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <utility>
 
 #include "engine/core/error.h"
 #include "engine/io/png16.h"
@@ -223,6 +225,46 @@ Session SessionReaderAccess::openHeadscan(const std::filesystem::path& dir) {
       s.odometry_.push_back(sample);
     }
     sortByTime(s.odometry_, odoFile, warnings);
+  }
+
+  // gaps.csv: stream,t_start_s,t_end_s,reason. Optional (sessions without a
+  // lost stretch, and those written before gaps were recorded, have none).
+  const auto gapsFile = dir / "gaps.csv";
+  if (auto content = readOptional(gapsFile, false, warnings)) {
+    const auto lines = readCsv(gapsFile, "stream,t_start_s,t_end_s,reason", *content, warnings);
+    WarningCollector warn(warnings, gapsFile.string());
+    // A gap may be reported while open and again once its stream resumed:
+    // keep one record per (stream, start), with the latest end.
+    std::map<std::pair<std::string, double>, std::size_t> byStart;
+    for (const TextLine& line : lines) {
+      if (line.text.empty()) continue;
+      if (!line.terminated) {
+        warn.add(line.number, "last line is cut off (the writer stopped mid-line), skipped");
+        continue;
+      }
+      const auto f = splitFields(line.text, ',');
+      GapRecord g;
+      if (f.size() < 4 || !isGapStreamName(f[0]) || !parseDouble(f[1], g.t_start) ||
+          !parseDouble(f[2], g.t_end) || g.t_end < g.t_start) {
+        warn.add(line.number,
+                 "expected 'stream,t_start_s,t_end_s,reason' with a stream name and "
+                 "t_start_s <= t_end_s, skipped");
+        continue;
+      }
+      g.stream = std::string(f[0]);
+      const std::size_t reasonStart = static_cast<std::size_t>(f[3].data() - line.text.data());
+      g.reason = std::string(line.text.substr(reasonStart));
+      const auto key = std::make_pair(g.stream, g.t_start);
+      if (const auto it = byStart.find(key); it != byStart.end()) {
+        GapRecord& earlier = s.gaps_[it->second];
+        if (g.t_end > earlier.t_end) earlier = g;
+        continue;
+      }
+      byStart.emplace(key, s.gaps_.size());
+      s.gaps_.push_back(g);
+    }
+    std::stable_sort(s.gaps_.begin(), s.gaps_.end(),
+                     [](const GapRecord& a, const GapRecord& b) { return a.t_start < b.t_start; });
   }
 
   s.groundTruth_ = readIndexedPoses(dir / "groundtruth" / "poses.txt", warnings);

@@ -66,7 +66,7 @@ bool finite3(const Eigen::Vector3d& v) {
 
 struct SessionWriter::Impl {
   std::filesystem::path dir;
-  std::filesystem::path manifestFile, framesFile, imuFile, odometryFile, gtFile;
+  std::filesystem::path manifestFile, framesFile, imuFile, odometryFile, gtFile, gapsFile;
 
   std::mutex manifestMutex;
   SessionManifest manifest;
@@ -78,11 +78,11 @@ struct SessionWriter::Impl {
 
   // Samples: appended to buffers by callers, written out by flushSamples.
   std::mutex bufferMutex;
-  std::string imuBuf, odoBuf, gtBuf;
+  std::string imuBuf, odoBuf, gtBuf, gapBuf;
   std::string flushError;  // set by the flusher thread, thrown at the next call
 
   std::mutex flushMutex;  // serialises writes of the sample files
-  int imuFd = -1, odoFd = -1, gtFd = -1;
+  int imuFd = -1, odoFd = -1, gtFd = -1, gapFd = -1;
 
   std::mutex threadMutex;
   std::condition_variable wake;
@@ -100,12 +100,13 @@ struct SessionWriter::Impl {
 
   void flushSamples(bool sync) {
     std::lock_guard io(flushMutex);
-    std::string imu, odo, gt;
+    std::string imu, odo, gt, gap;
     {
       std::lock_guard lock(bufferMutex);
       imu.swap(imuBuf);
       odo.swap(odoBuf);
       gt.swap(gtBuf);
+      gap.swap(gapBuf);
     }
     if (!imu.empty()) writeAll(imuFd, imu, imuFile);
     if (!odo.empty()) writeAll(odoFd, odo, odometryFile);
@@ -118,10 +119,18 @@ struct SessionWriter::Impl {
       }
       writeAll(gtFd, gt, gtFile);
     }
+    if (!gap.empty()) {
+      if (gapFd < 0) {
+        gapFd = createWithHeader(gapsFile, "stream,t_start_s,t_end_s,reason\n");
+        session_detail::fsyncDirectory(dir);
+      }
+      writeAll(gapFd, gap, gapsFile);
+    }
     if (sync) {
       if (!imu.empty()) syncData(imuFd, imuFile);
       if (!odo.empty()) syncData(odoFd, odometryFile);
       if (!gt.empty()) syncData(gtFd, gtFile);
+      if (!gap.empty()) syncData(gapFd, gapsFile);
     }
   }
 
@@ -151,7 +160,7 @@ struct SessionWriter::Impl {
   }
 
   void closeFds() {
-    for (int* fd : {&framesFd, &imuFd, &odoFd, &gtFd}) {
+    for (int* fd : {&framesFd, &imuFd, &odoFd, &gtFd, &gapFd}) {
       if (*fd >= 0) ::close(*fd);
       *fd = -1;
     }
@@ -167,6 +176,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& dir, SessionManifest m
   s.imuFile = dir / "imu.csv";
   s.odometryFile = dir / "odometry.csv";
   s.gtFile = dir / "groundtruth" / "poses.txt";
+  s.gapsFile = dir / "gaps.csv";
 
   manifest.format_version = kSessionFormatVersion;
   manifest.complete = false;
@@ -282,6 +292,30 @@ void SessionWriter::addOdometry(const OdometrySample& sample) {
                            std::to_string(sample.right_ticks) + "\n";
   std::lock_guard lock(s.bufferMutex);
   s.odoBuf += line;
+}
+
+void SessionWriter::addGap(const GapRecord& gap) {
+  Impl& s = *impl_;
+  s.requireOpen("addGap");
+  s.throwIfFailed();
+  if (!session_detail::isGapStreamName(gap.stream))
+    throw InputError(s.gapsFile, "gap stream name '" + gap.stream +
+                                     "' must be letters, digits, '_' or '-' (e.g. imu)");
+  if (!std::isfinite(gap.t_start) || !std::isfinite(gap.t_end))
+    throw InputError(s.gapsFile, "gap of stream " + gap.stream + " has a non-finite time");
+  if (gap.t_end < gap.t_start)
+    throw InputError(s.gapsFile, "gap of stream " + gap.stream + " ends (" +
+                                     formatDouble(gap.t_end) + " s) before it starts (" +
+                                     formatDouble(gap.t_start) + " s)");
+  // The reason is the last column and may hold commas; a newline would split the record.
+  std::string reason = gap.reason;
+  for (char& c : reason) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  const std::string line = gap.stream + "," + formatDouble(gap.t_start) + "," +
+                           formatDouble(gap.t_end) + "," + reason + "\n";
+  std::lock_guard lock(s.bufferMutex);
+  s.gapBuf += line;
 }
 
 void SessionWriter::addGroundTruthPose(int frame, const Pose& T_world_camera) {
