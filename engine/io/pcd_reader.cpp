@@ -210,13 +210,15 @@ PointCloud readPcd(const fs::path& file, const std::string& bytes, MeshReadRepor
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = c.data.data() + i * c.point_step;
-    const Vec3d v(readField(p, *fx), readField(p, *fy), readField(p, *fz));
+    // Checked after the conversion: a finite double field (1e300) is no
+    // finite float (found by tests/fuzz/fuzz_pcd).
+    const Vec3f v = Vec3d(readField(p, *fx), readField(p, *fy), readField(p, *fz)).cast<float>();
     // Organised Kinect clouds mark pixels without depth with NaN.
     if (!v.allFinite()) {
       ++dropped;
       continue;
     }
-    cloud.points.push_back(v.cast<float>());
+    cloud.points.push_back(v);
     if (normals)
       cloud.normals.emplace_back(static_cast<float>(readField(p, *nx)),
                                  static_cast<float>(readField(p, *ny)),

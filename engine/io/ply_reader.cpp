@@ -325,6 +325,15 @@ std::uint8_t toColorByte(double v, PType t) {
   return static_cast<std::uint8_t>(std::lround(c));
 }
 
+// A list value as a vertex index. Values outside int's range (and NaN, from a
+// float-typed list) become -2, which finishMesh reports as out of range; a
+// plain cast of them is undefined (found by tests/fuzz/fuzz_ply: an ASCII
+// index "-9999999999" or "-1e300").
+int toIndex(double v) {
+  if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max())) return -2;
+  return static_cast<int>(v);
+}
+
 struct PlyContent {
   TriangleMesh mesh;
   std::size_t shortFaces = 0;        // polygons with fewer than 3 corners
@@ -481,7 +490,7 @@ void readBody(const fs::path& file, const Header& h, Source& src, bool wantFaces
           poly.clear();
           for (std::uint64_t k = 0; k < count; ++k) {
             if (!src.number(p.type, v)) failRead(file, src, e, item);
-            poly.push_back(v > std::numeric_limits<int>::max() ? -2 : static_cast<int>(v));
+            poly.push_back(toIndex(v));
           }
           if (poly.size() < 3) {
             ++out.shortFaces;
@@ -501,7 +510,7 @@ void readBody(const fs::path& file, const Header& h, Source& src, bool wantFaces
         std::uint64_t inStrip = 0;
         for (std::uint64_t k = 0; k < count; ++k) {
           if (!src.number(p.type, v)) failRead(file, src, e, item);
-          const int c = v > std::numeric_limits<int>::max() ? -2 : static_cast<int>(v);
+          const int c = toIndex(v);
           if (c == -1) {
             inStrip = 0;
             continue;

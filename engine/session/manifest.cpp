@@ -194,10 +194,16 @@ SessionManifest readManifestFile(const std::filesystem::path& file) {
   json j;
   try {
     j = json::parse(content);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Not only parse_error: a number too large for a double ("1e400") is
+    // out_of_range (406), and must not escape as anything but InputError
+    // (found by tests/fuzz/fuzz_manifest).
     // nlohmann's message carries the byte position; keep it, drop its prefix.
     std::string what = e.what();
-    if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
+    if (const auto p = what.find("parse error"); p != std::string::npos)
+      what = what.substr(p);
+    else if (const auto q = what.find("] "); q != std::string::npos)
+      what = what.substr(q + 2);
     throw InputError(file, "malformed JSON: " + what);
   }
   return SessionManifest::fromJson(j, file.string());

@@ -155,6 +155,50 @@ TEST_F(BadInputTest, FaceIndicesOutOfRange) {
   expectMeshError(file("idx.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), "out of range");
 }
 
+// Found by tests/fuzz/fuzz_ply: indices beyond int's range (and NaN in a
+// float-typed list) were cast to int, which is undefined; now they are
+// reported as out of range like any other bad index.
+TEST_F(BadInputTest, PlyIndicesBeyondIntAreOutOfRange) {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar ";
+  const std::string verts = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+  expectMeshError(file("low.ply", head + "int vertex_indices\n" + verts + "3 0 1 -9999999999\n"),
+                  "out of range");
+  expectMeshError(file("exp.ply", head + "int vertex_indices\n" + verts + "3 0 1 -1e300\n"),
+                  "out of range");
+  expectMeshError(file("high.ply", head + "int vertex_indices\n" + verts + "3 0 1 1e300\n"),
+                  "out of range");
+  expectMeshError(file("nan.ply", head + "float vertex_indices\n" + verts + "3 0 1 nan\n"),
+                  "out of range");
+  expectMeshError(file("strip.ply",
+                       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                       "property float y\nproperty float z\nelement tristrips 1\n"
+                       "property list int int vertex_indices\n" +
+                           verts + "3 0 1 -3000000000\n"),
+                  "out of range");
+}
+
+// Found by tests/fuzz/fuzz_pcd: a double coordinate beyond float's range was
+// checked for finiteness before its conversion to float, so the cloud got an
+// infinite point. It is dropped like a NaN one now.
+TEST_F(BadInputTest, PcdDoubleBeyondFloatRangeIsDropped) {
+  std::string pcd =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\n"
+      "WIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA binary\n";
+  for (double v : {0.5, 1.0, 2.0, 1e300, 0.0, 1.0, -0.25, 3.0, 1.5})
+    test::appendRaw<double>(pcd, v);
+  const auto p = file("far.pcd", pcd);
+  MeshReadReport report;
+  const PointCloud c = readPointCloud(p, &report);
+  ASSERT_EQ(c.points.size(), 2u);
+  for (const Vec3f& v : c.points)
+    EXPECT_TRUE(v.allFinite());
+  EXPECT_FLOAT_EQ(c.points[1].x(), -0.25f);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("dropped 1 of 3"), std::string::npos) << report.warnings[0];
+}
+
 TEST_F(BadInputTest, ZeroAreaFacesWarnAndLoad) {
   const auto p = file("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 4\nf 1 2 3\n");
   MeshReadReport report;

@@ -171,6 +171,21 @@ TEST(SessionBadInput, MalformedJsonEmptyAndMissingVersion) {
   EXPECT_TRUE(containsText(e, "field 'format_version' is missing")) << e;
 }
 
+// Found by tests/fuzz/fuzz_manifest: a number beyond a double's range is
+// nlohmann's out_of_range, not parse_error, and escaped Session::open as a
+// foreign exception instead of an InputError naming the file.
+TEST(SessionBadInput, NumberTooLargeForADoubleIsMalformedJson) {
+  const auto dir = goodSession("bad_json_overflow");
+  std::string text = slurp(dir / "manifest.json");
+  const auto at = text.find("\"frame_rate_hz\"");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"huge\": 1e400, ");
+  spit(dir / "manifest.json", text);
+  const std::string e = openError(dir);
+  EXPECT_TRUE(containsText(e, "manifest.json: malformed JSON")) << e;
+  EXPECT_TRUE(containsText(e, "1e400")) << e;
+}
+
 TEST(SessionBadInput, WrongTypedFieldsAreNamed) {
   const auto dir = goodSession("bad_types");
   const std::string good = slurp(dir / "manifest.json");
