@@ -100,7 +100,7 @@ bool matches(const Frame& f, MessageType t, std::size_t length) {
   return f.type == static_cast<std::uint8_t>(t) && f.length == length;
 }
 
-constexpr std::size_t kHelloSize = 40;
+constexpr std::size_t kHelloSize = 44;
 constexpr std::size_t kImuSize = 18;
 constexpr std::size_t kOdometrySize = 8;
 constexpr std::size_t kStatusSize = 16;
@@ -159,8 +159,8 @@ std::vector<std::uint8_t> encode(const Hello& h) {
   w.f32(h.gyro_scale);
   w.f32(h.accel_scale);
   w.f32(h.mag_scale);
-  w.u16(h.wheel_radius_um);
-  w.u16(h.track_um);
+  w.u32(h.wheel_radius_um);
+  w.u32(h.track_um);
   return std::move(w.bytes);
 }
 
@@ -187,8 +187,8 @@ std::optional<Hello> decodeHello(const Frame& f) {
   h.gyro_scale = r.f32();
   h.accel_scale = r.f32();
   h.mag_scale = r.f32();
-  h.wheel_radius_um = r.u16();
-  h.track_um = r.u16();
+  h.wheel_radius_um = r.u32();
+  h.track_um = r.u32();
   return h;
 }
 

@@ -100,7 +100,7 @@ enum class AckResult : std::uint8_t {
   Unknown = 3,     // unknown message type
 };
 
-/// Hello (40 bytes). Scales convert the raw IMU integers to SI units in the
+/// Hello (44 bytes). Scales convert the raw IMU integers to SI units in the
 /// board frame: gyro rad/s per LSB, accel m/s^2 per LSB, mag microtesla per LSB.
 struct Hello {
   std::uint8_t protocol_version = kProtocolVersion;
@@ -113,11 +113,11 @@ struct Hello {
   std::uint16_t odometry_rate_hz = 50;
   std::uint16_t ticks_per_rev = 663;
   std::uint16_t watchdog_ms = 250;
-  float gyro_scale = 0;   // rad/s per LSB
-  float accel_scale = 0;  // m/s^2 per LSB
-  float mag_scale = 0;    // uT per LSB
-  std::uint16_t wheel_radius_um = 32500;
-  std::uint16_t track_um = 0;
+  float gyro_scale = 0;                   // rad/s per LSB
+  float accel_scale = 0;                  // m/s^2 per LSB
+  float mag_scale = 0;                    // uT per LSB
+  std::uint32_t wheel_radius_um = 32500;  // micrometres
+  std::uint32_t track_um = 0;
 
   std::string boardId() const;
 };
