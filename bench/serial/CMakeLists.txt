@@ -1,0 +1,3 @@
+add_executable(bench_serial bench_serial.cpp)
+target_link_libraries(bench_serial PRIVATE headscan::devices_arduino headscan::devices_emulated_board)
+headscan_set_warnings(bench_serial)
