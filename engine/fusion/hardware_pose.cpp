@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <utility>
 
 #include "engine/core/error.h"
 
@@ -30,6 +33,28 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   const double a = w.norm();
   if (a < 1e-12) return Eigen::Matrix3d::Identity();
   return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
+}
+
+// A number at manifest path a.b.c, or the fallback when absent or not a finite number.
+double manifestNumber(const nlohmann::json& j, std::initializer_list<const char*> path,
+                      double fallback) {
+  const nlohmann::json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return fallback;
+    p = &(*p)[k];
+  }
+  if (!p->is_number()) return fallback;
+  const double v = p->get<double>();
+  return std::isfinite(v) ? v : fallback;
+}
+
+// Heading of the base's forward axis projected on the floor plane.
+double headingOf(const Eigen::Matrix3d& R_world_base) {
+  return std::atan2(R_world_base(1, 0), R_world_base(0, 0));
+}
+
+double unwrapNear(double reference, double angle) {
+  return reference + std::remainder(angle - reference, 2 * M_PI);
 }
 
 }  // namespace
@@ -71,13 +96,6 @@ RobotRig RobotRig::fromJson(const nlohmann::json& robot, const std::string& sour
   return rig;
 }
 
-Pose cameraPoseOfBase(const RobotRig& rig, const PlanarPose& base) {
-  Pose B = Pose::Identity();
-  B.linear() = Eigen::AngleAxisd(base.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  B.translation() = Eigen::Vector3d(base.x, base.y, 0.0);
-  return B * rig.T_base_camera;
-}
-
 OrientationFilter::OrientationFilter(const Eigen::Matrix3d& R0,
                                      const OrientationFilterParams& params,
                                      const Eigen::Vector3d& mag_field_world,
@@ -88,12 +106,13 @@ OrientationFilter::OrientationFilter(const Eigen::Matrix3d& R0,
   mag_ref_h_ = have_mag_ref_ ? Eigen::Vector3d(h.normalized()) : Eigen::Vector3d::UnitX();
 }
 
-void OrientationFilter::update(const ImuSample& s, double dt) {
+void OrientationFilter::update(const ImuSample& s, double dt, const Eigen::Vector3d& accel_bias) {
   Eigen::Vector3d e = Eigen::Vector3d::Zero();
   // Tilt: the accelerometer measures the specific force, up (+z world) when still.
-  const double an = s.accel.norm();
+  const Eigen::Vector3d a = s.accel - accel_bias;
+  const double an = a.norm();
   if (an > 1e-6 && std::fabs(an - 9.81) < 2.0) {
-    const Eigen::Vector3d v_meas = s.accel / an;
+    const Eigen::Vector3d v_meas = a / an;
     const Eigen::Vector3d v_est = R_.transpose() * Eigen::Vector3d::UnitZ();
     e += params_.kp_accel * v_meas.cross(v_est);
   }
@@ -116,36 +135,101 @@ void OrientationFilter::update(const ImuSample& s, double dt) {
   }
 }
 
+std::string toString(HardwarePoseMode mode) {
+  switch (mode) {
+    case HardwarePoseMode::Legacy:
+      return "legacy";
+    case HardwarePoseMode::Causal:
+      return "causal";
+    case HardwarePoseMode::Offline:
+      return "offline";
+  }
+  return "offline";
+}
+
+HardwarePoseMode hardwarePoseModeFromString(const std::string& name) {
+  if (name == "legacy") return HardwarePoseMode::Legacy;
+  if (name == "causal") return HardwarePoseMode::Causal;
+  if (name == "offline") return HardwarePoseMode::Offline;
+  throw InputError(std::string("hardware pose mode"),
+                   "'" + name + "' is not one of legacy, causal, offline");
+}
+
 HardwarePoseEstimator::HardwarePoseEstimator(const SessionManifest& manifest,
                                              const std::vector<ImuSample>& imu,
                                              const std::vector<OdometrySample>& odometry,
                                              const HardwarePoseOptions& options)
-    : clock_offset_s_(manifest.clock_offset_s) {
+    : mode_(options.mode), clock_offset_s_(manifest.clock_offset_s) {
   if (!options.use_odometry || odometry.size() < 2 || !manifest.robot.is_object() ||
       manifest.robot.empty())
     return;
   rig_ = RobotRig::fromJson(manifest.robot, "manifest.json robot");
+  for (std::size_t i = 1; i < odometry.size(); ++i)
+    if (!(odometry[i].t >= odometry[i - 1].t))
+      throw InputError(std::string("odometry.csv"),
+                       "sample times must not decrease (row " + std::to_string(i + 1) + ")");
+  for (std::size_t i = 1; i < imu.size(); ++i)
+    if (!(imu[i].t >= imu[i - 1].t))
+      throw InputError(std::string("imu.csv"),
+                       "sample times must not decrease (row " + std::to_string(i + 1) + ")");
   available_ = true;
+  use_imu_ = options.use_imu && imu.size() >= 2;
 
+  // The error model's constants: the manifest's datasheet figures where
+  // recorded (the simulator writes them; a live recorder writes its
+  // sensors'), else the figures of the paper's parts (docs/simulator.md).
+  const nlohmann::json& sen = manifest.sensor;
+  const double kDeg = M_PI / 180.0;
+  gyro_arw_rad_per_sqrt_s_ =
+      manifestNumber(sen, {"imu", "gyro", "noise_density_dps_per_sqrt_hz"}, 0.03) * kDeg;
+  // What the compass leaves of the gyro bias between two corrections.
+  gyro_bias_residual_radps_ = 0.02 * kDeg;
+  const double imu_rate = manifestNumber(sen, {"imu", "rate_hz"}, 100.0);
+  const double g = manifestNumber(sen, {"imu", "accel", "gravity_mps2"}, 9.80665);
+  const double accel_noise = manifestNumber(sen, {"imu", "accel", "noise_mg"}, 3.0) * 9.80665e-3;
+  attitude_floor_rad_ =
+      accel_noise / g * std::sqrt(std::max(options.filter.kp_accel, 1e-3) / (2 * imu_rate));
+  // Slip fluctuation per wheel (relative); the mean of two wheels.
+  speed_sigma_rel_ = manifestNumber(manifest.robot, {"slip", "sigma"}, 0.004) / std::sqrt(2.0);
+  tick_sigma_m_ = rig_.wheels.metresPerTick() / std::sqrt(12.0);
+
+  if (options.mode == HardwarePoseMode::Legacy || !use_imu_)
+    buildLegacy(manifest, imu, odometry, options);
+  else
+    buildCalibrated(manifest, imu, odometry, options);
+}
+
+void HardwarePoseEstimator::buildLegacy(const SessionManifest& manifest,
+                                        const std::vector<ImuSample>& imu,
+                                        const std::vector<OdometrySample>& odometry,
+                                        const HardwarePoseOptions& options) {
+  planar_ = true;
   // Dead reckoning, one planar pose per encoder sample.
   PlanarPose p = rig_.startPose();
   base_.reserve(odometry.size());
-  base_.push_back({odometry[0].t, p});
+  base_.push_back({odometry[0].t, p, Eigen::Vector3d::Zero(), 0.0});
+  double travelled = 0;
+  const double mpt = rig_.wheels.metresPerTick();
   for (std::size_t i = 1; i < odometry.size(); ++i) {
-    p = integrateTicks(rig_.wheels, p, odometry[i].left_ticks - odometry[i - 1].left_ticks,
-                       odometry[i].right_ticks - odometry[i - 1].right_ticks);
-    base_.push_back({odometry[i].t, p});
+    const auto dl = odometry[i].left_ticks - odometry[i - 1].left_ticks;
+    const auto dr = odometry[i].right_ticks - odometry[i - 1].right_ticks;
+    p = integrateTicks(rig_.wheels, p, dl, dr);
+    travelled += 0.5 * std::fabs(static_cast<double>(dl + dr)) * mpt;
+    base_.push_back({odometry[i].t, p, Eigen::Vector3d::Zero(), travelled});
   }
+  calibration_.turns = std::fabs(p.heading - rig_.startPose().heading) / (2 * M_PI);
+  // Without calibration: the slip (about 1 %) and the accelerometer offset
+  // (about 2 degrees) stay in the pose.
+  scale_sigma_ = options.odometry_scale_prior;
+  tilt_sigma_rad_ = options.accel_bias_prior_mg * 9.80665e-3 / 9.80665;
+  heading_sigma_rad_ = 2.6 * tilt_sigma_rad_;
 
-  use_imu_ = options.use_imu && imu.size() >= 2;
   if (!use_imu_) return;
   // The compass: the local field and the board's hard-iron offset as the
   // session records them (simulator, or a calibration of the live board).
   Eigen::Vector3d hard_iron = Eigen::Vector3d::Zero();
   Eigen::Vector3d field_world = Eigen::Vector3d::Zero();
-  // Start orientation: the rig's, level. (Tilting it by the first
-  // accelerometer readings was measured worse: an accelerometer bias of the
-  // ADXL345's size, about 35 mg, is a 2 degree tilt, more than the floor's.)
+  // Start orientation: the rig's, level.
   const Eigen::Matrix3d R0 = cameraPoseOfBase(rig_, rig_.startPose()).linear();
   if (manifest.sensor.contains("imu") && manifest.sensor["imu"].contains("mag")) {
     const auto& mag = manifest.sensor["imu"]["mag"];
@@ -153,6 +237,8 @@ HardwarePoseEstimator::HardwarePoseEstimator(const SessionManifest& manifest,
     if (mag.contains("field_world_ut")) field_world = vec3(mag["field_world_ut"], field_world);
   }
   if (field_world.norm() < 1e-9) field_world = R0 * (imu[0].mag - hard_iron);
+  calibration_.hard_iron_ut = hard_iron;
+  calibration_.hard_iron_source = hard_iron.norm() > 0 ? "manifest" : "none";
   OrientationFilter filter(R0, options.filter, field_world, hard_iron);
   attitude_.reserve(imu.size());
   for (std::size_t i = 0; i < imu.size(); ++i) {
@@ -161,47 +247,421 @@ HardwarePoseEstimator::HardwarePoseEstimator(const SessionManifest& manifest,
   }
 }
 
+namespace {
+
+// Centre of the circle through 2-D points, algebraic least squares (Kasa
+// 1976): x^2 + y^2 + D x + E y + F = 0. Nothing when the points do not span
+// a circle (collinear, too few).
+std::optional<Eigen::Vector2d> circleCentre(const std::vector<Eigen::Vector2d>& pts) {
+  if (pts.size() < 10) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : pts)
+    mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d Atb = Eigen::Vector3d::Zero();
+  for (const auto& p0 : pts) {
+    const Eigen::Vector2d p = p0 - mean;  // centred for conditioning
+    const Eigen::Vector3d a(p.x(), p.y(), 1.0);
+    AtA += a * a.transpose();
+    Atb += a * (-(p.squaredNorm()));
+  }
+  const Eigen::Vector3d x = AtA.ldlt().solve(Atb);
+  if (!x.allFinite()) return std::nullopt;
+  const Eigen::Vector2d c(-0.5 * x[0], -0.5 * x[1]);
+  const double r2 = c.squaredNorm() - x[2];
+  if (!(r2 > 0)) return std::nullopt;
+  return c + mean;
+}
+
+}  // namespace
+
+void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
+                                            const std::vector<ImuSample>& imu,
+                                            const std::vector<OdometrySample>& odo,
+                                            const HardwarePoseOptions& o) {
+  planar_ = false;
+  const bool causal = o.mode == HardwarePoseMode::Causal;
+  const Eigen::Matrix3d Rm = rig_.T_base_camera.linear();
+  const Eigen::Vector3d tm = rig_.T_base_camera.translation();
+  // Up in the camera frame on a flat floor: the mount's, whatever the heading.
+  const Eigen::Vector3d up_c = Rm.transpose() * Eigen::Vector3d::UnitZ();
+  const nlohmann::json& sen = manifest.sensor;
+  const double g = manifestNumber(sen, {"imu", "accel", "gravity_mps2"}, 9.80665);
+  const double mpt = rig_.wheels.metresPerTick();
+  const std::size_t no = odo.size();
+
+  // Wheel travel since the first sample and the odometry's heading change.
+  std::vector<double> dist(no), psi_odo(no);
+  for (std::size_t j = 0; j < no; ++j) {
+    const double dl = static_cast<double>(odo[j].left_ticks - odo[0].left_ticks) * mpt;
+    const double dr = static_cast<double>(odo[j].right_ticks - odo[0].right_ticks) * mpt;
+    dist[j] = 0.5 * (dl + dr);
+    psi_odo[j] = (dr - dl) / rig_.wheels.track_m;
+  }
+  calibration_.turns = std::fabs(psi_odo.back()) / (2 * M_PI);
+
+  // Standstill before the robot drives: no pulse on either wheel.
+  std::size_t moving = 1;
+  while (moving < no && odo[moving].left_ticks == odo[0].left_ticks &&
+         odo[moving].right_ticks == odo[0].right_ticks)
+    ++moving;
+  const double t_still_end = odo[moving - 1].t;
+  Eigen::Vector3d gyro_bias0 = Eigen::Vector3d::Zero();
+  if (t_still_end - odo[0].t >= o.min_standstill_s) {
+    // The wheels may have started turning any time after the last still
+    // sample; leave a margin of one IMU period.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (const ImuSample& s : imu)
+      if (s.t >= odo[0].t && s.t < t_still_end - 0.02) {
+        sum += s.gyro;
+        ++n;
+      }
+    if (n >= 10) {
+      gyro_bias0 = sum / n;
+      calibration_.standstill_s = t_still_end - odo[0].t;
+    }
+  }
+  calibration_.gyro_bias_radps = gyro_bias0;
+
+  // Accelerometer offset: the residual against gravity on the flat floor,
+  // averaged over whole loops (offline) or over what has been driven
+  // (causal), shrunk towards the prior by the floor's own tilt, which is
+  // correlated over a wave of the floor: T0 seconds of driving weigh as much
+  // as the prior (assumed floor: 1 degree RMS slope, 3 s correlation).
+  const double sigma_b =
+      manifestNumber(sen, {"imu", "accel", "bias_sigma_mg"}, o.accel_bias_prior_mg) * 9.80665e-3;
+  const double floor_slope = 0.0175, floor_corr_s = 3.0;
+  const double T0 = sigma_b > 0 ? std::pow(floor_slope * g / sigma_b, 2) * 2 * floor_corr_s
+                                : std::numeric_limits<double>::infinity();
+  double t_bias_end = odo.back().t;
+  if (!causal && calibration_.turns >= 1) {
+    const double whole = 2 * M_PI * std::floor(calibration_.turns);
+    for (std::size_t j = 0; j < no; ++j)
+      if (std::fabs(psi_odo[j]) >= whole) {
+        t_bias_end = odo[j].t;
+        break;
+      }
+  }
+  auto residualWeight = [&](std::size_t i) {
+    if (i == 0) return 0.0;
+    const double t = imu[i].t;
+    if (t <= t_still_end || (!causal && t > t_bias_end)) return 0.0;
+    return imu[i].t - imu[i - 1].t;
+  };
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
+  double driven_s = 0;
+  if (!causal && std::isfinite(T0)) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < imu.size(); ++i) {
+      const double w = residualWeight(i);
+      sum += w * (imu[i].accel - g * up_c);
+      driven_s += w;
+    }
+    accel_bias = sum / (driven_s + T0);
+  }
+
+  // Hard iron: the manifest's calibration, else (offline) the centre of the
+  // circle the field draws in the horizontal plane of the camera over the
+  // loop; its vertical part is not observable and does not matter for the
+  // heading (only the horizontal field is used).
+  Eigen::Vector3d hard_iron = Eigen::Vector3d::Zero();
+  Eigen::Vector3d field_world = Eigen::Vector3d::Zero();
+  calibration_.hard_iron_source = "none";
+  if (sen.contains("imu") && sen["imu"].contains("mag")) {
+    const auto& mag = sen["imu"]["mag"];
+    if (mag.contains("hard_iron_ut")) {
+      hard_iron = vec3(mag["hard_iron_ut"], hard_iron);
+      calibration_.hard_iron_source = "manifest";
+    }
+    if (mag.contains("field_world_ut")) field_world = vec3(mag["field_world_ut"], field_world);
+  }
+  if (calibration_.hard_iron_source == "none" && !causal && calibration_.turns >= 0.5) {
+    const Eigen::Vector3d e1 = up_c.unitOrthogonal();
+    const Eigen::Vector3d e2 = up_c.cross(e1);
+    std::vector<Eigen::Vector2d> pts;
+    pts.reserve(imu.size());
+    for (const ImuSample& s : imu)
+      if (s.t > t_still_end) pts.emplace_back(s.mag.dot(e1), s.mag.dot(e2));
+    if (auto c = circleCentre(pts)) {
+      hard_iron = c->x() * e1 + c->y() * e2;
+      calibration_.hard_iron_source = "loop";
+    }
+  }
+  calibration_.hard_iron_ut = hard_iron;
+
+  // Start orientation: the rig's heading; offline, tilted by the corrected
+  // accelerometer over the first 0.3 s (the floor under the start); causal,
+  // level until the offset is known.
+  const Eigen::Matrix3d R_flat = cameraPoseOfBase(rig_, rig_.startPose()).linear();
+  Eigen::Matrix3d R0 = R_flat;
+  Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::Zero();
+  int n0 = 0;
+  for (const ImuSample& s : imu) {
+    if (s.t > imu.front().t + 0.3) break;
+    a0 += s.accel;
+    m0 += s.mag;
+    ++n0;
+  }
+  a0 /= n0;
+  m0 /= n0;
+  if (!causal && (a0 - accel_bias).norm() > 1e-6)
+    R0 =
+        R_flat *
+        Eigen::Quaterniond::FromTwoVectors((a0 - accel_bias).normalized(), up_c).toRotationMatrix();
+  if (field_world.norm() < 1e-9) field_world = R0 * (m0 - hard_iron);
+
+  // The filter; offline twice: the first pass's mean gyro bias starts the second.
+  auto run = [&](const Eigen::Vector3d& bias_start, bool store) {
+    OrientationFilter filter(R0, o.filter, field_world, hard_iron);
+    filter.setGyroBias(bias_start);
+    Eigen::Vector3d bias_sum = Eigen::Vector3d::Zero(), res_sum = Eigen::Vector3d::Zero();
+    double res_t = 0;
+    int nb = 0;
+    Eigen::Vector3d b = accel_bias;
+    if (store) attitude_.reserve(imu.size());
+    for (std::size_t i = 0; i < imu.size(); ++i) {
+      if (causal && std::isfinite(T0)) {
+        const double w = residualWeight(i);
+        res_sum += w * (imu[i].accel - g * up_c);
+        res_t += w;
+        b = res_sum / (res_t + T0);
+      }
+      filter.update(imu[i], i == 0 ? 0.0 : imu[i].t - imu[i - 1].t, b);
+      if (store) attitude_.push_back({imu[i].t, Eigen::Quaterniond(filter.orientation())});
+      if (2 * i >= imu.size()) {
+        bias_sum += filter.gyroBias();
+        ++nb;
+      }
+    }
+    if (causal) {
+      accel_bias = b;
+      driven_s = res_t;
+    }
+    return Eigen::Vector3d(bias_sum / std::max(1, nb));
+  };
+  if (causal) {
+    run(gyro_bias0, true);
+  } else {
+    const Eigen::Vector3d b1 = run(gyro_bias0, false);
+    run(calibration_.standstill_s > 0 ? gyro_bias0 : b1, true);
+  }
+  calibration_.accel_bias_mps2 = accel_bias;
+
+  // Heading of the base by the IMU at each encoder sample, unwrapped.
+  std::vector<double> psi_imu(no);
+  for (std::size_t j = 0; j < no; ++j) {
+    const Eigen::Matrix3d Rb = attitudeAt(odo[j].t)->toRotationMatrix() * Rm.transpose();
+    psi_imu[j] = j == 0 ? headingOf(Rb) : unwrapNear(psi_imu[j - 1], headingOf(Rb));
+  }
+
+  // Slip scale: IMU heading change / odometry heading change (a slip both
+  // wheels share shortens both alike). The IMU heading's error at each end
+  // is about 0.3 degree (the compass with the calibrated tilt; a constant,
+  // so the causal estimate at t depends on nothing after t); prior 1 +-
+  // odometry_scale_prior.
+  tilt_sigma_rad_ = std::max(0.0017, sigma_b * std::sqrt(T0 / (T0 + driven_s)) / g);
+  heading_sigma_rad_ = std::hypot(2.6 * tilt_sigma_rad_, 0.002);
+  const double sigma_psi = std::sqrt(2.0) * 0.005;
+  const double prior_info = 1.0 / (o.odometry_scale_prior * o.odometry_scale_prior);
+  auto scaleFrom = [&](double d_odo, double d_imu) {
+    const double info = d_odo * d_odo / (sigma_psi * sigma_psi);
+    const double s = (prior_info + d_odo * d_imu / (sigma_psi * sigma_psi)) / (prior_info + info);
+    return std::pair<double, double>{std::clamp(s, 0.8, 1.2), 1.0 / std::sqrt(prior_info + info)};
+  };
+  double scale = 1.0;
+  const std::size_t j0 = moving - 1;
+  if (!causal) {
+    const auto [s, sig] = scaleFrom(psi_odo.back() - psi_odo[j0], psi_imu.back() - psi_imu[j0]);
+    scale = s;
+    scale_sigma_ = sig;
+  }
+
+  // Heading: the wheels' (scaled) corrected towards the IMU's by a
+  // first-order filter of their difference (forward and backward offline,
+  // so without lag); the correction turns the attitudes about the vertical.
+  if (o.heading_odometry_tau_s > 0 && no > 2) {
+    std::vector<double> diff(no, 0.0), psi_w(no, psi_imu[0]);
+    double s_run = scale;
+    for (std::size_t j = 1; j < no; ++j) {
+      if (causal && j > j0)
+        s_run = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0]).first;
+      psi_w[j] = psi_w[j - 1] + s_run * (psi_odo[j] - psi_odo[j - 1]);
+    }
+    for (std::size_t j = 0; j < no; ++j)
+      diff[j] = psi_imu[j] - psi_w[j];
+    std::vector<double> lp(diff);
+    auto pass = [&](std::vector<double>& v, bool forward) {
+      for (std::size_t k = 1; k < no; ++k) {
+        const std::size_t j = forward ? k : no - 1 - k;
+        const std::size_t prev = forward ? j - 1 : j + 1;
+        const double a =
+            std::min(1.0, std::fabs(odo[j].t - odo[prev].t) / o.heading_odometry_tau_s);
+        v[j] = v[prev] + a * (v[j] - v[prev]);
+      }
+    };
+    pass(lp, true);
+    if (!causal) pass(lp, false);
+    std::vector<double> corr(no);
+    for (std::size_t j = 0; j < no; ++j)
+      corr[j] = psi_w[j] + lp[j] - psi_imu[j];
+    std::size_t j = 0;
+    for (Attitude& at : attitude_) {
+      while (j + 1 < no && odo[j + 1].t < at.t)
+        ++j;
+      double c = corr[j];
+      if (j + 1 < no && at.t > odo[j].t) {
+        const double a = std::min(1.0, (at.t - odo[j].t) / std::max(1e-9, odo[j + 1].t - odo[j].t));
+        c = corr[j] + a * (corr[j + 1] - corr[j]);
+      }
+      at.q =
+          (Eigen::Quaterniond(Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ())) * at.q).normalized();
+    }
+  }
+
+  // Position: the scaled wheel distance along the base's forward axis
+  // (which carries the floor's slope), at the middle of each encoder step.
+  const PlanarPose start = rig_.startPose();
+  Eigen::Vector3d p(start.x, start.y, 0.0);
+  double travelled = 0;
+  base_.reserve(no);
+  base_.push_back({odo[0].t, start, p, 0.0});
+  for (std::size_t j = 1; j < no; ++j) {
+    if (causal && j > j0) {
+      const auto [s, sig] = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0]);
+      scale = s;
+      scale_sigma_ = sig;
+    }
+    const double ds = scale * (dist[j] - dist[j - 1]);
+    const Eigen::Matrix3d Rb =
+        attitudeAt(0.5 * (odo[j - 1].t + odo[j].t))->toRotationMatrix() * Rm.transpose();
+    p += ds * Rb.col(0);
+    travelled += std::fabs(ds);
+    base_.push_back({odo[j].t, start, p, travelled});
+  }
+  calibration_.odometry_scale = scale;
+  (void)tm;
+}
+
+std::optional<Eigen::Quaterniond> HardwarePoseEstimator::attitudeAt(double t) const {
+  if (attitude_.empty()) return std::nullopt;
+  auto at = std::lower_bound(attitude_.begin(), attitude_.end(), t,
+                             [](const Attitude& s, double x) { return s.t < x; });
+  if (at == attitude_.begin()) return at->q;
+  if (at == attitude_.end()) return attitude_.back().q;
+  const Attitude& a1 = *at;
+  const Attitude& a0 = *(at - 1);
+  const double a = a1.t > a0.t ? (t - a0.t) / (a1.t - a0.t) : 0.0;
+  return a0.q.slerp(a, a1.q).normalized();
+}
+
+double HardwarePoseEstimator::distanceAt(double t) const {
+  auto it = std::lower_bound(base_.begin(), base_.end(), t,
+                             [](const Sample& s, double x) { return s.t < x; });
+  if (it == base_.begin()) return it->distance;
+  if (it == base_.end()) return base_.back().distance;
+  const double a = it->t > (it - 1)->t ? (t - (it - 1)->t) / (it->t - (it - 1)->t) : 0.0;
+  return (it - 1)->distance + a * (it->distance - (it - 1)->distance);
+}
+
 std::optional<Pose> HardwarePoseEstimator::poseAt(double t_frame) const {
   if (!available_) return std::nullopt;
   const double t = t_frame - clock_offset_s_;
   if (t < base_.front().t - 0.05 || t > base_.back().t + 0.05) return std::nullopt;
   auto it = std::lower_bound(base_.begin(), base_.end(), t,
                              [](const Sample& s, double x) { return s.t < x; });
+  const Sample* s0 = it == base_.begin() ? &*it : &*(it - 1);
+  const Sample* s1 = it == base_.end() ? &base_.back() : &*it;
+  const double a = s1->t > s0->t ? std::clamp((t - s0->t) / (s1->t - s0->t), 0.0, 1.0) : 0.0;
+  if (!planar_) {
+    const Eigen::Matrix3d R = attitudeAt(t)->toRotationMatrix();
+    Pose T = Pose::Identity();
+    T.linear() = R;
+    // The tripod turned by the IMU's attitude: R_world_base = R_world_camera R_mount^T.
+    T.translation() =
+        s0->position + a * (s1->position - s0->position) +
+        R * rig_.T_base_camera.linear().transpose() * rig_.T_base_camera.translation();
+    return T;
+  }
   PlanarPose b;
-  if (it == base_.begin()) {
-    b = it->base;
-  } else if (it == base_.end()) {
-    b = base_.back().base;
-  } else {
-    const Sample& s1 = *it;
-    const Sample& s0 = *(it - 1);
-    const double a = s1.t > s0.t ? (t - s0.t) / (s1.t - s0.t) : 0.0;
-    b.x = s0.base.x + a * (s1.base.x - s0.base.x);
-    b.y = s0.base.y + a * (s1.base.y - s0.base.y);
-    b.heading = s0.base.heading + a * (s1.base.heading - s0.base.heading);
-  }
+  b.x = s0->base.x + a * (s1->base.x - s0->base.x);
+  b.y = s0->base.y + a * (s1->base.y - s0->base.y);
+  b.heading = s0->base.heading + a * (s1->base.heading - s0->base.heading);
   Pose T = cameraPoseOfBase(rig_, b);
-  if (use_imu_ && !attitude_.empty()) {
-    auto at = std::lower_bound(attitude_.begin(), attitude_.end(), t,
-                               [](const Attitude& s, double x) { return s.t < x; });
-    Eigen::Quaterniond q;
-    if (at == attitude_.begin())
-      q = at->q;
-    else if (at == attitude_.end())
-      q = attitude_.back().q;
-    else {
-      const Attitude& a1 = *at;
-      const Attitude& a0 = *(at - 1);
-      const double a = a1.t > a0.t ? (t - a0.t) / (a1.t - a0.t) : 0.0;
-      q = a0.q.slerp(a, a1.q);
-    }
-    // The IMU gives the orientation; the position stays the flat-floor
-    // lever arm of the odometry: turning the 1.2 m tripod by the IMU's tilt
-    // was measured worse (an accelerometer bias of ~35 mg is 2 degrees, more
-    // than the floor's tilt).
-    T.linear() = q.normalized().toRotationMatrix();
-  }
+  // Legacy: the IMU gives the orientation; the position stays the flat-floor
+  // lever arm of the odometry (the raw accelerometer's offset, ~2 degrees,
+  // is more than the floor's tilt).
+  if (auto q = attitudeAt(t)) T.linear() = q->toRotationMatrix();
   return T;
+}
+
+std::optional<PoseSigma> HardwarePoseEstimator::sigmaAt(double t_frame) const {
+  if (!poseAt(t_frame)) return std::nullopt;
+  const double d = distanceAt(t_frame - clock_offset_s_);
+  const double lever = rig_.T_base_camera.translation().norm();
+  PoseSigma s;
+  s.rotation_rad = Eigen::Vector3d(tilt_sigma_rad_, tilt_sigma_rad_, heading_sigma_rad_);
+  // Along the path: the scale's error and the slip's random walk (0.5 s
+  // correlation, about 2.5 cm of travel); across: the heading's error over
+  // the distance (bounded by the compass, so at most the circle's diameter);
+  // both: the tripod carried by the tilt's error; up: the floor's unknown
+  // height at the start and its slope's error.
+  const double along2 =
+      std::pow(scale_sigma_ * d, 2) + speed_sigma_rel_ * speed_sigma_rel_ * d * 0.025;
+  const double cross2 = std::pow(heading_sigma_rad_ * std::min(d, 2 * rig_.circle_radius_m), 2);
+  const double lever2 = std::pow(lever * tilt_sigma_rad_, 2) + 2 * tick_sigma_m_ * tick_sigma_m_;
+  const double h = std::sqrt(0.5 * (along2 + cross2) + lever2);
+  s.translation_m = Eigen::Vector3d(h, h, std::hypot(0.003, tilt_sigma_rad_ * std::min(d, 1.0)));
+  return s;
+}
+
+std::optional<HardwareMotion> HardwarePoseEstimator::motionBetween(double t0_frame,
+                                                                   double t1_frame) const {
+  const auto p0 = poseAt(t0_frame);
+  const auto p1 = poseAt(t1_frame);
+  if (!p0 || !p1) return std::nullopt;
+  HardwareMotion m;
+  m.delta = p0->inverse() * *p1;
+  const double dt = std::fabs(t1_frame - t0_frame);
+  const double d =
+      std::fabs(distanceAt(t1_frame - clock_offset_s_) - distanceAt(t0_frame - clock_offset_s_));
+  // Rotation: the gyro's angle random walk and residual bias over dt, plus
+  // the noise the filter's corrections put on each end (decorrelated after
+  // about 1 / kp); the legacy pose also carries its uncorrected tilt offset
+  // unchanged, which cancels in a motion.
+  const double gyro2 = gyro_arw_rad_per_sqrt_s_ * gyro_arw_rad_per_sqrt_s_ * dt +
+                       std::pow(gyro_bias_residual_radps_ * dt, 2);
+  const double ends = 2 * (1 - std::exp(-dt));
+  const double tilt2 = gyro2 + ends * attitude_floor_rad_ * attitude_floor_rad_;
+  const double yaw2 = gyro2 + ends * std::pow(2.5 * attitude_floor_rad_, 2);
+  m.sigma.rotation_rad = Eigen::Vector3d(std::sqrt(tilt2), std::sqrt(tilt2), std::sqrt(yaw2));
+  // Translation in the base's (along, across, up) axes at the first pose.
+  const double tick2 = 2 * tick_sigma_m_ * tick_sigma_m_;
+  const double scale_err = planar_ ? 0.01 + scale_sigma_ : scale_sigma_;
+  const double along2 = std::pow((speed_sigma_rel_ + scale_err) * d, 2) + tick2;
+  const double across2 = yaw2 * d * d / 4 + tick2;
+  const double up2 = tilt2 * d * d / 4 + (planar_ ? std::pow(0.04 * d, 2) : 0.0);
+  // The tripod: the camera moves with the base's rotation error over the lever.
+  const double lever = rig_.T_base_camera.translation().norm();
+  const double lever2 = lever * lever * tilt2 + (planar_ ? std::pow(0.04 * lever * d, 2) : 0.0);
+  const Eigen::Matrix3d Rb = p0->linear() * rig_.T_base_camera.linear().transpose();
+  Eigen::Vector3d f = Rb.col(0);
+  f.z() = 0;
+  f = f.norm() > 1e-9 ? Eigen::Vector3d(f.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d l = Eigen::Vector3d::UnitZ().cross(f);
+  const Eigen::Matrix3d C = along2 * f * f.transpose() + across2 * l * l.transpose() +
+                            up2 * Eigen::Vector3d::UnitZ() * Eigen::Vector3d::UnitZ().transpose() +
+                            lever2 * Eigen::Matrix3d::Identity();
+  m.sigma.translation_m = C.diagonal().cwiseSqrt();
+  return m;
+}
+
+Pose cameraPoseOfBase(const RobotRig& rig, const PlanarPose& base) {
+  Pose B = Pose::Identity();
+  B.linear() = Eigen::AngleAxisd(base.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  B.translation() = Eigen::Vector3d(base.x, base.y, 0.0);
+  return B * rig.T_base_camera;
 }
 
 }  // namespace headscan::fusion

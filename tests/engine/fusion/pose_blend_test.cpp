@@ -43,3 +43,54 @@ TEST(PoseBlend, TakesTheShorterArc) {
 
 }  // namespace
 }  // namespace headscan::fusion
+
+namespace headscan::fusion {
+namespace {
+
+PoseSigma sigmaOf(double r, double t) {
+  PoseSigma s;
+  s.rotation_rad.setConstant(r);
+  s.translation_m.setConstant(t);
+  return s;
+}
+
+TEST(PoseBlendBySigma, EqualPosesGiveThePoseAndEqualSigmasTheMidpoint) {
+  const Pose p = makePose({0.3, -1, 0.2}, 2.1, {0.4, -1.2, 0.75});
+  const Pose e = blendPosesBySigma(p, sigmaOf(0.01, 0.002), p, sigmaOf(0.003, 0.02));
+  EXPECT_LT(translationDistanceBetween(e, p), 1e-12);
+  EXPECT_LT(rotationAngleBetween(e, p), 1e-7);
+  const Pose a = makePose(Eigen::Vector3d::UnitZ(), 0.30, {1, 0, 0});
+  const Pose b = makePose(Eigen::Vector3d::UnitZ(), 0.10, {0, 1, 0});
+  const Pose m = blendPosesBySigma(a, sigmaOf(0.01, 0.01), b, sigmaOf(0.01, 0.01));
+  EXPECT_LT(rotationAngleBetween(m, blendPoses(a, b, 0.5)), 1e-9);
+  EXPECT_LT(translationDistanceBetween(m, blendPoses(a, b, 0.5)), 1e-12);
+}
+
+TEST(PoseBlendBySigma, EachAxisFollowsTheMoreCertainEstimate) {
+  // a knows x well and y badly, b the other way round: the blend takes x from
+  // a and y from b, with the information weights sb^2 / (sa^2 + sb^2).
+  Pose a = Pose::Identity(), b = Pose::Identity();
+  a.translation() = Eigen::Vector3d(0.10, 0.10, 0.0);
+  b.translation() = Eigen::Vector3d(0.00, 0.00, 0.0);
+  PoseSigma sa = sigmaOf(0.01, 0.01), sb = sigmaOf(0.01, 0.01);
+  sa.translation_m = Eigen::Vector3d(0.001, 0.010, 0.01);
+  sb.translation_m = Eigen::Vector3d(0.010, 0.001, 0.01);
+  const Pose m = blendPosesBySigma(a, sa, b, sb);
+  const double w = 0.01 * 0.01 / (0.001 * 0.001 + 0.01 * 0.01);
+  EXPECT_NEAR(m.translation().x(), 0.10 * w, 1e-12);
+  EXPECT_NEAR(m.translation().y(), 0.10 * (1 - w), 1e-12);
+  EXPECT_NEAR(m.translation().z(), 0.0, 1e-12);
+  // Rotation: a yaw that a is sure of and b is not.
+  a = makePose(Eigen::Vector3d::UnitZ(), 0.02, Eigen::Vector3d::Zero());
+  b = Pose::Identity();
+  sa = sigmaOf(0.001, 0.01);
+  sb = sigmaOf(0.1, 0.01);
+  const Pose r = blendPosesBySigma(a, sa, b, sb);
+  EXPECT_NEAR(Eigen::AngleAxisd(r.linear()).angle(), 0.02 * (0.01 / (0.01 + 1e-6)), 1e-9);
+  const PoseSigma f = fusedSigma(sa, sb);
+  EXPECT_NEAR(f.rotation_rad.z(), 1 / std::sqrt(1 / (0.001 * 0.001) + 1 / (0.1 * 0.1)), 1e-12);
+  EXPECT_LT(f.translation_m.x(), 0.01);
+}
+
+}  // namespace
+}  // namespace headscan::fusion

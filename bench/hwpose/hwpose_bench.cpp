@@ -1,0 +1,180 @@
+// bench_hwpose [--seeds N] [--frames N] [--scene table|seated|both] [--mode M ...]
+// The hardware-only pose (IMU + wheel odometry, engine/fusion/hardware_pose.h)
+// against the simulator's ground truth, on exactly the samples that
+// `headscan simulate --frames N --seed S` records (same robot, IMU and
+// frame schedule), without rendering any depth frame: per seed, the
+// trajectory error (unaligned, as `headscan reconstruct` reports it for
+// simulated sessions), the orientation error, and the error of the motion
+// between consecutive frames against the estimator's own sigmas.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "devices/sim/simulator.h"
+#include "engine/fusion/hardware_pose.h"
+
+using namespace headscan;
+
+namespace {
+
+struct Figures {
+  double ate_mm = 0, max_mm = 0, rot_deg = 0, rel_t_mm = 0, rel_r_deg = 0, nees_t = 0, nees_r = 0;
+};
+
+bool g_dump = false;
+double g_tau = -1, g_kp_mag = -1;
+
+Figures evaluate(const sim::ScanSimulation& sim, const fusion::HardwarePoseOptions& o) {
+  const SessionManifest m = sim.manifest();
+  const fusion::HardwarePoseEstimator hw(m, sim.imu().samples, sim.trajectory().odometry(), o);
+  if (g_dump) {
+    const auto& c = hw.calibration();
+    std::printf("# scale %.5f accel_bias %.4f %.4f %.4f turns %.3f hard_iron %s %.2f %.2f %.2f\n",
+                c.odometry_scale, c.accel_bias_mps2.x(), c.accel_bias_mps2.y(),
+                c.accel_bias_mps2.z(), c.turns, c.hard_iron_source.c_str(), c.hard_iron_ut.x(),
+                c.hard_iron_ut.y(), c.hard_iron_ut.z());
+    // Truth: the offset is the mean of accel - R^T g over the run; the
+    // floor's mean tilt in the camera frame against the mount's up.
+    Eigen::Vector3d res = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero();
+    const auto& imu = sim.imu().samples;
+    for (const auto& smp : imu) {
+      const Eigen::Matrix3d R = sim.cameraPose(smp.t).linear();
+      res += smp.accel - R.transpose() * Eigen::Vector3d(0, 0, 9.80665);
+      up += R.transpose() * Eigen::Vector3d::UnitZ();
+    }
+    res /= imu.size();
+    up /= imu.size();
+    const Eigen::Vector3d up0 = sim.mount().linear().transpose() * Eigen::Vector3d::UnitZ();
+    std::printf("# true accel bias %.4f %.4f %.4f; mean floor tilt in camera %.4f deg\n", res.x(),
+                res.y(), res.z(), std::acos(std::min(1.0, up.normalized().dot(up0))) * 180 / M_PI);
+  }
+  Figures f;
+  int n = 0, nr = 0;
+  for (int i = 0; i < sim.frameCount(); ++i) {
+    const double t = sim.frameTime(i);
+    const auto p = hw.poseAt(t);
+    if (!p) continue;
+    const Pose g = sim.cameraPose(t);
+    const double e = translationDistanceBetween(*p, g);
+    f.ate_mm += e * e;
+    f.max_mm = std::max(f.max_mm, e);
+    const double r = rotationAngleBetween(*p, g);
+    if (g_dump && i % 10 == 0) {
+      const Eigen::Matrix3d Rb = g.linear() * sim.mount().linear().transpose();
+      const Eigen::Vector3d d = Rb.transpose() * (p->translation() - g.translation());
+      const Eigen::AngleAxisd ea(p->linear() * g.linear().transpose());
+      const Eigen::Vector3d er = ea.angle() * ea.axis() * 180 / M_PI;
+      const Eigen::Vector3d ue = p->linear().transpose() * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d ut = g.linear().transpose() * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d du = (ue - ut) * 180 / M_PI;
+      std::printf("# up-camera err %.3f %.3f %.3f deg\n", du.x(), du.y(), du.z());
+      std::printf("# t %.2f err along %.2f left %.2f up %.2f mm rot world %.3f %.3f %.3f deg\n", t,
+                  1000 * d.x(), 1000 * d.y(), 1000 * d.z(), er.x(), er.y(), er.z());
+    }
+    f.rot_deg += r * r;
+    ++n;
+    if (i == 0) continue;
+    const double t0 = sim.frameTime(i - 1);
+    const auto mo = hw.motionBetween(t0, t);
+    if (!mo) continue;
+    const Pose gd = sim.cameraPose(t0).inverse() * g;
+    // Error of the motion, in world axes at the first camera (as the sigmas).
+    const Eigen::Matrix3d R0 = sim.cameraPose(t0).linear();
+    const Eigen::Vector3d et = R0 * (mo->delta.translation() - gd.translation());
+    const Eigen::AngleAxisd ea(gd.linear().transpose() * mo->delta.linear());
+    const Eigen::Vector3d er = R0 * (ea.angle() * ea.axis());
+    f.rel_t_mm += et.squaredNorm();
+    f.rel_r_deg += er.squaredNorm();
+    f.nees_t += et.cwiseQuotient(mo->sigma.translation_m).squaredNorm() / 3;
+    f.nees_r += er.cwiseQuotient(mo->sigma.rotation_rad).squaredNorm() / 3;
+    ++nr;
+  }
+  f.ate_mm = 1000 * std::sqrt(f.ate_mm / std::max(1, n));
+  f.max_mm *= 1000;
+  f.rot_deg = std::sqrt(f.rot_deg / std::max(1, n)) * 180 / M_PI;
+  f.rel_t_mm = 1000 * std::sqrt(f.rel_t_mm / std::max(1, nr));
+  f.rel_r_deg = std::sqrt(f.rel_r_deg / std::max(1, nr)) * 180 / M_PI;
+  f.nees_t = std::sqrt(f.nees_t / std::max(1, nr));
+  f.nees_r = std::sqrt(f.nees_r / std::max(1, nr));
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 5, frames = 300;
+  std::vector<sim::SceneKind> scenes{sim::SceneKind::Table, sim::SceneKind::Seated};
+  std::vector<std::string> modes{"legacy", "causal", "offline"};
+  bool modes_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--seeds" && i + 1 < argc) {
+      seeds = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--frames" && i + 1 < argc) {
+      frames = std::max(2, std::atoi(argv[++i]));
+    } else if (a == "--scene" && i + 1 < argc) {
+      const std::string s = argv[++i];
+      if (s != "both") scenes = {sim::sceneKindFromString(s)};
+    } else if (a == "--tau" && i + 1 < argc) {
+      g_tau = std::atof(argv[++i]);
+    } else if (a == "--kp-mag" && i + 1 < argc) {
+      g_kp_mag = std::atof(argv[++i]);
+    } else if (a == "--dump") {
+      g_dump = true;
+    } else if (a == "--mode" && i + 1 < argc) {
+      if (!modes_given) modes.clear();
+      modes_given = true;
+      modes.push_back(argv[++i]);
+    } else {
+      std::fprintf(stderr,
+                   "usage: bench_hwpose [--seeds N] [--frames N] [--scene table|seated|both] "
+                   "[--mode legacy|causal|offline]...\n");
+      return 2;
+    }
+  }
+  std::printf(
+      "hardware-only pose vs ground truth, %d frames a session (headscan simulate "
+      "--frames %d --seed S)\n",
+      frames, frames);
+  std::printf(
+      "ATE: unaligned RMSE of camera positions; rot: RMS orientation error; rel: RMS "
+      "error of the motion between consecutive frames; z: RMS of that error / the "
+      "estimator's sigma (1 = calibrated)\n\n");
+  std::printf(
+      "| scene | seed | mode | ATE mm | max mm | rot deg | rel mm | rel deg | z t | z r |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto scene : scenes) {
+    for (const auto& mode : modes) {
+      fusion::HardwarePoseOptions o;
+      o.mode = fusion::hardwarePoseModeFromString(mode);
+      if (g_tau >= 0) o.heading_odometry_tau_s = g_tau;
+      if (g_kp_mag >= 0) o.filter.kp_mag = g_kp_mag;
+      std::vector<double> ates;
+      for (int s = 1; s <= seeds; ++s) {
+        sim::SimulationOptions so;
+        so.scene = scene;
+        so.frames = frames;
+        so.seed = static_cast<std::uint64_t>(s);
+        so.noise = sim::KinectNoiseParams{};
+        const sim::SubjectChoice subject = sim::loadSubject(so);
+        const sim::ScanSimulation run(so, subject.mesh, subject.head_height_m, subject.source);
+        const Figures f = evaluate(run, o);
+        ates.push_back(f.ate_mm);
+        std::printf("| %s | %d | %s | %.2f | %.2f | %.3f | %.3f | %.4f | %.2f | %.2f |\n",
+                    sim::toString(scene).c_str(), s, mode.c_str(), f.ate_mm, f.max_mm, f.rot_deg,
+                    f.rel_t_mm, f.rel_r_deg, f.nees_t, f.nees_r);
+        std::fflush(stdout);
+      }
+      double mean = 0;
+      for (double a : ates)
+        mean += a;
+      std::printf("| %s | mean | %s | %.2f | | | | | | |\n", sim::toString(scene).c_str(),
+                  mode.c_str(), mean / ates.size());
+    }
+  }
+  return 0;
+}
