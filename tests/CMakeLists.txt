@@ -5,7 +5,7 @@ target_include_directories(headscan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(headscan_test_support PRIVATE
   HEADSCAN_TEST_DATA_DIR="${HEADSCAN_DATA_DIR}"
   HEADSCAN_TEST_BUILD_DIR="${PROJECT_BINARY_DIR}"
-  HEADSCAN_TEST_CLI="$<TARGET_FILE:headscan>")
+  HEADSCAN_TEST_CLI="$<TARGET_FILE:headscan_front>")
 target_link_libraries(headscan_test_support PUBLIC GTest::gtest)
 add_dependencies(headscan_test_support headscan)
 

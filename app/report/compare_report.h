@@ -62,11 +62,19 @@ ReportFiles writeCompareReport(const std::filesystem::path& dir, const TriangleM
 /// Renders `mesh` (vertex quality = distance in mm) with the report colour map
 /// from the front, left, right and back into `dir`/view_<name>.png, each with
 /// a colour bar in millimetres. Needs an X display (run under `xvfb-run -a`):
-/// without one it renders nothing and returns an empty list.
-/// @throws InputError when a PNG cannot be written.
+/// without one it renders nothing and returns an empty list. The rendering is
+/// done by the VTK module headscan_report_views.so, loaded on the first call
+/// (render_module.h), so a process that writes no views never loads VTK.
+/// @throws InputError when the module cannot be found or loaded, or a PNG
+///         cannot be written.
 std::vector<std::filesystem::path> renderDistanceViews(const TriangleMesh& mesh,
                                                        const compare::ColourRange& range_mm,
                                                        const std::filesystem::path& dir,
                                                        const CompareReportOptions& options);
+
+/// Where renderDistanceViews looks for its module: $HEADSCAN_REPORT_MODULE alone
+/// when it is set; otherwise, in order, beside the executable (the build tree's app/), <exe>/../lib/headscan/ (an
+/// installed tree), and the path this build wrote it to.
+std::vector<std::filesystem::path> renderModuleCandidates();
 
 }  // namespace headscan::report

@@ -1,5 +1,8 @@
 // The four colour-mapped views of a report, rendered offscreen with VTK.
+// This file is the module headscan_report_views.so (render_module.h says
+// why): nothing here is linked into the executables.
 
+#include <Eigen/Geometry>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -22,10 +25,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
 
-#include "app/report/compare_report.h"
-#include "engine/core/error.h"
+#include "app/report/render_module.h"
 
 namespace headscan::report {
 
@@ -66,15 +69,14 @@ vtkNew<vtkPolyData> toPolyData(const TriangleMesh& mesh) {
   return poly;
 }
 
-vtkNew<vtkLookupTable> lookupTable(const compare::ColourRange& range) {
+vtkNew<vtkLookupTable> lookupTable(const RenderViewsRequest& request) {
   vtkNew<vtkLookupTable> lut;
-  const int n = 256;
+  const int n = static_cast<int>(request.lut_rgb.size() / 3);
   lut->SetNumberOfTableValues(n);
-  lut->SetTableRange(range.lo, range.hi);
+  lut->SetTableRange(request.range_lo_mm, request.range_hi_mm);
   for (int i = 0; i < n; ++i) {
-    const double v = range.lo + (range.hi - range.lo) * i / (n - 1);
-    const Rgb8 c = compare::distanceColour(v, range.lo, range.hi);
-    lut->SetTableValue(i, c.x() / 255.0, c.y() / 255.0, c.z() / 255.0, 1.0);
+    const unsigned char* c = &request.lut_rgb[3 * static_cast<std::size_t>(i)];
+    lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
   }
   lut->SetNanColor(0.5, 0.5, 0.5, 1.0);
   return lut;
@@ -86,17 +88,13 @@ struct View {
   Eigen::Vector3d direction;  // from the centre towards the camera
 };
 
-}  // namespace
-
-std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
-                                          const compare::ColourRange& range_mm, const fs::path& dir,
-                                          const CompareReportOptions& options) {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) return {};  // VTK's X window would abort the process without one
+std::vector<std::string> renderViews(const RenderViewsRequest& request) {
+  const TriangleMesh& mesh = *request.mesh;
+  const fs::path dir = request.dir;
 
   const AxisBox box = mesh.bounds();
   const Vec3d size = box.size();
-  const char up_axis = options.up_axis ? options.up_axis : (size.z() >= size.y() ? 'z' : 'y');
+  const char up_axis = request.up_axis ? request.up_axis : (size.z() >= size.y() ? 'z' : 'y');
   // Conventions: z up means the face looks along +y (the procedural bust, our
   // world after selection); y up means it looks along +z (OBJ/PLY scans).
   Eigen::Vector3d up, front;
@@ -114,11 +112,11 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
                         {"back", "back", -front}};
 
   vtkNew<vtkPolyData> poly = toPolyData(mesh);
-  vtkNew<vtkLookupTable> lut = lookupTable(range_mm);
+  vtkNew<vtkLookupTable> lut = lookupTable(request);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(poly);
   mapper->SetLookupTable(lut);
-  mapper->SetScalarRange(range_mm.lo, range_mm.hi);
+  mapper->SetScalarRange(request.range_lo_mm, request.range_hi_mm);
   mapper->SetScalarModeToUsePointData();
   mapper->ScalarVisibilityOn();
   mapper->InterpolateScalarsBeforeMappingOn();
@@ -129,7 +127,7 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
   actor->GetProperty()->SetSpecular(0.05);
   actor->GetProperty()->SetInterpolationToGouraud();
 
-  const int h = options.image_size;
+  const int h = request.image_size;
   const int w = h * 5 / 4;
   const double split = 0.8;  // left part: the model; right part: the colour bar
   vtkNew<vtkRenderWindow> window;
@@ -153,7 +151,7 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
   bar->SetTitle("mm");
   bar->SetNumberOfLabels(6);
   // Enough decimals for the label step (a fifth of the range).
-  const double step = (range_mm.hi - range_mm.lo) / 5.0;
+  const double step = (request.range_hi_mm - request.range_lo_mm) / 5.0;
   const int digits =
       step > 0.0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(step) + 1e-9)), 0, 6) : 2;
   bar->SetLabelFormat(("%." + std::to_string(digits) + "f").c_str());
@@ -182,10 +180,10 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
   note->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
   note->GetTextProperty()->SetFontSize(h / 50);
   note->SetDisplayPosition(h / 40, h - h / 40 - h / 32 - h / 50 - h / 60);
-  note->SetInput(("distance of " + options.name_a + " to " + options.name_b).c_str());
+  note->SetInput(("distance of " + request.name_a + " to " + request.name_b).c_str());
   scene->AddActor2D(note);
 
-  std::vector<fs::path> written;
+  std::vector<std::string> written;
   const Eigen::Vector3d centre = box.center();
   for (const View& v : views) {
     caption->SetInput(v.title);
@@ -214,11 +212,31 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
     png->SetFileName(file.string().c_str());
     png->SetInputConnection(grab->GetOutputPort());
     png->Write();
-    if (!fs::exists(file) || fs::file_size(file) == 0)
-      throw InputError(file, "the PNG view could not be written");
-    written.push_back(file);
+    std::error_code ec;
+    if (!fs::exists(file, ec) || fs::file_size(file, ec) == 0 || ec)
+      throw std::runtime_error(file.string() + ": the PNG view could not be written");
+    written.push_back(file.string());
   }
   return written;
 }
 
+}  // namespace
 }  // namespace headscan::report
+
+extern "C" int headscan_render_distance_views(const headscan::report::RenderViewsRequest* request,
+                                              headscan::report::RenderViewsResult* result) {
+  using headscan::report::kRenderViewsAbi;
+  if (!request || !result) return 1;
+  if (request->abi != kRenderViewsAbi) return 2;
+  try {
+    if (!request->mesh || request->lut_rgb.size() < 6 || request->lut_rgb.size() % 3 != 0)
+      throw std::runtime_error("render request without a mesh or a colour table");
+    result->files = headscan::report::renderViews(*request);
+    return 0;
+  } catch (const std::exception& e) {
+    result->error = e.what();
+  } catch (...) {
+    result->error = "unknown error in the VTK renderer";
+  }
+  return 1;
+}

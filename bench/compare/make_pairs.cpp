@@ -2,61 +2,26 @@
 // compares (nothing derived is committed): a noisy and a decimated copy of a
 // mesh, two concentric spheres, a smoothed and a noisy copy of a mesh.
 //
-//   make_pairs noisy     IN OUT SIGMA [SEED]  Gaussian noise along the normals (SIGMA in IN's
-//   units) make_pairs decimate  IN OUT CELL          vertex clustering on a grid of CELL (IN's
-//   units) make_pairs smooth    IN OUT ITERATIONS    Laplacian smoothing, lambda 0.5 make_pairs
-//   sphere    OUT RADIUS LEVEL     icosphere (subdivided icosahedron) make_pairs convert   IN OUT
-//   rewrite in another format (MeshLab wants PLY)
+//   make_pairs noisy IN OUT SIGMA [SEED]   Gaussian noise along the normals (SIGMA in IN's units)
+//   make_pairs decimate IN OUT CELL        vertex clustering on a grid of CELL (IN's units)
+//   make_pairs smooth IN OUT ITERATIONS    Laplacian smoothing, lambda 0.5
+//   make_pairs sphere OUT RADIUS LEVEL     icosphere (engine/meshing/primitives.h)
+//   make_pairs convert IN OUT              rewrite in another format (MeshLab wants PLY)
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <map>
 #include <random>
 #include <string>
 #include <unordered_map>
 
 #include "engine/core/error.h"
 #include "engine/io/mesh_io.h"
+#include "engine/meshing/primitives.h"
 
 namespace {
 
 using namespace headscan;
-
-TriangleMesh icosphere(int levels, double radius) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<Vec3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                          {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                          {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                          {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (Vec3d& p : v)
-    p.normalize();
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      if (auto it = mid.find(key); it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      mid.emplace(key, static_cast<int>(v.size()) - 1);
-      return static_cast<int>(v.size()) - 1;
-    };
-    std::vector<Vec3i> next;
-    for (const Vec3i& tri : f) {
-      const int ab = midpoint(tri[0], tri[1]), bc = midpoint(tri[1], tri[2]),
-                ca = midpoint(tri[2], tri[0]);
-      next.insert(next.end(), {{tri[0], ab, ca}, {tri[1], bc, ab}, {tri[2], ca, bc}, {ab, bc, ca}});
-    }
-    f = std::move(next);
-  }
-  TriangleMesh mesh;
-  for (const Vec3d& p : v)
-    mesh.vertices.push_back((radius * p).cast<float>());
-  mesh.faces = f;
-  return mesh;
-}
 
 void addNoise(TriangleMesh& mesh, double sigma, unsigned seed) {
   mesh.computeVertexNormals();

@@ -3,8 +3,10 @@
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -37,8 +39,11 @@ std::uint64_t edgeKey(int a, int b) {
 struct TriangleIndex::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<Vec3d> vertices;       // double copies: the distance is computed in double
-  std::vector<Vec3i> faces;          // the non-degenerate faces, in BVH primitive order
+  std::vector<Vec3d> vertices;  // double copies: the distance is computed in double
+  std::vector<Vec3i> faces;     // the non-degenerate faces, in BVH primitive order
+  /// Their corners side by side (a, b, c per primitive): the query callback
+  /// reads one primitive's 72 bytes in a row instead of three scattered vertices.
+  std::vector<std::array<Vec3d, 3>> corners;
   std::vector<int> original_face;    // BVH primitive -> face index of the input mesh
   std::vector<Vec3d> face_normals;   // unit
   std::vector<Vec3d> vertex_pseudo;  // angle-weighted vertex normals
@@ -70,9 +75,8 @@ struct QueryState {
 bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<QueryState*>(args->userPtr);
   const TriangleIndex::Impl& index = *state->index;
-  const Vec3i& f = index.faces[args->primID];
-  const detail::TrianglePoint tp = detail::closestOnTriangle(
-      state->p, index.vertices[f[0]], index.vertices[f[1]], index.vertices[f[2]]);
+  const std::array<Vec3d, 3>& t = index.corners[args->primID];
+  const detail::TrianglePoint tp = detail::closestOnTriangle(state->p, t[0], t[1], t[2]);
   const double d2 = (tp.point - state->p).squaredNorm();
   if (d2 < state->best_d2) {
     state->best_d2 = d2;
@@ -98,6 +102,7 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name, 
     m.vertices[i] = mesh.vertices[i].cast<double>();
 
   m.faces.reserve(mesh.faces.size() - m.degenerate);
+  m.corners.reserve(mesh.faces.size() - m.degenerate);
   m.original_face.reserve(mesh.faces.size() - m.degenerate);
   m.face_normals.reserve(mesh.faces.size() - m.degenerate);
   for (std::size_t fi = 0; fi < mesh.faces.size(); ++fi) {
@@ -106,6 +111,7 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name, 
         (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
     if (cross.squaredNorm() == 0.0) continue;
     m.faces.push_back(f);
+    m.corners.push_back({m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]});
     m.original_face.push_back(static_cast<int>(fi));
     m.face_normals.push_back(cross.normalized());
   }
@@ -293,40 +299,53 @@ Histogram histogramOf(const std::vector<float>& distances, double max, int bins)
   return h;
 }
 
-// Spreads the low 21 bits of v three apart (for a 63-bit Morton code).
-std::uint64_t spreadBits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
+// Spreads the low 10 bits of v two apart (for a 30-bit Morton code).
+std::uint32_t spreadBits(std::uint32_t v) {
+  v &= 0x3ff;
+  v = (v | v << 16) & 0x030000ff;
+  v = (v | v << 8) & 0x0300f00f;
+  v = (v | v << 4) & 0x030c30c3;
+  v = (v | v << 2) & 0x09249249;
   return v;
 }
 
 // The points in Morton (Z-curve) order, so that consecutive queries are
-// neighbours and each one's answer bounds the next one's search.
+// neighbours and each one's answer bounds the next one's search. A 1024^3
+// grid is fine enough for that (a million samples put about one per
+// occupied cell), and its 30-bit codes sort by three 10-bit radix passes,
+// several times faster than a comparison sort of a million keys.
 std::vector<std::uint32_t> spatialOrder(const std::vector<Vec3d>& points) {
   AxisBox box;
   for (const Vec3d& p : points)
     box.extend(p);
   const Vec3d size = box.size().cwiseMax(Vec3d::Constant(1e-300));
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  // (code << 32 | index): sorting by the high half keeps the index with it.
+  std::vector<std::uint64_t> keyed(points.size()), other(points.size());
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, points.size(), 8192),
       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          const Vec3d q = ((points[i] - box.min).array() / size.array() * 2097151.0).matrix();
-          const std::uint64_t code = spreadBits(static_cast<std::uint64_t>(q.x())) |
-                                     spreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
-                                     spreadBits(static_cast<std::uint64_t>(q.z())) << 2;
-          keyed[i] = {code, static_cast<std::uint32_t>(i)};
+          const Vec3d q = ((points[i] - box.min).array() / size.array() * 1023.0).matrix();
+          const std::uint32_t code = spreadBits(static_cast<std::uint32_t>(q.x())) |
+                                     spreadBits(static_cast<std::uint32_t>(q.y())) << 1 |
+                                     spreadBits(static_cast<std::uint32_t>(q.z())) << 2;
+          keyed[i] = static_cast<std::uint64_t>(code) << 32 | i;
         }
       });
-  std::sort(keyed.begin(), keyed.end());
+  // LSD radix sort, stable, on bits 32..61.
+  for (int shift = 32; shift < 62; shift += 10) {
+    std::vector<std::size_t> offset(1025, 0);
+    for (std::uint64_t k : keyed)
+      ++offset[((k >> shift) & 0x3ff) + 1];
+    for (std::size_t b = 1; b < offset.size(); ++b)
+      offset[b] += offset[b - 1];
+    for (std::uint64_t k : keyed)
+      other[offset[(k >> shift) & 0x3ff]++] = k;
+    keyed.swap(other);
+  }
   std::vector<std::uint32_t> order(points.size());
   for (std::size_t i = 0; i < keyed.size(); ++i)
-    order[i] = keyed[i].second;
+    order[i] = static_cast<std::uint32_t>(keyed[i]);
   return order;
 }
 

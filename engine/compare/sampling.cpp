@@ -1,7 +1,11 @@
 #include "engine/compare/sampling.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <Eigen/Geometry>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -141,63 +145,83 @@ void sampleEdges(const TriangleMesh& mesh, std::size_t count, std::mt19937_64& r
   }
 }
 
+// A uniform double in [0, 1) that depends only on (stream, index): a
+// counter-based generator (SplitMix64's finaliser), so that samples can be
+// drawn in parallel and still be the same for the same seed on any number
+// of threads.
+double hashUnit(std::uint64_t stream, std::uint64_t index) {
+  std::uint64_t z = stream + 0x9e3779b97f4a7c15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
 // Area-uniform points on the faces, stratified: the faces are laid end to
 // end by area and cut at `count` evenly spaced positions with one random
 // offset (systematic sampling), so each face gets the floor or ceiling of
 // its expected share; inside a face the point is uniform (square-root
 // parametrisation). Same density as Monte Carlo, less variance, O(F + N),
 // and the samples come out face by face, which keeps queries coherent.
+// Face f gets the cuts that fall in [start_f, start_f + area_f), which it
+// can count alone: the faces are sampled in parallel, each sample from its
+// own counter-based random numbers.
 void sampleFaces(const TriangleMesh& mesh, std::size_t count, std::mt19937_64& rng,
                  SurfaceSamples& out, const Progress& progress) {
-  std::vector<double> area(mesh.faces.size());
-  double total = 0.0;
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    const Vec3i& face = mesh.faces[f];
-    const Vec3d a = vertexOf(mesh, face[0]);
-    area[f] = 0.5 * (vertexOf(mesh, face[1]) - a).cross(vertexOf(mesh, face[2]) - a).norm();
-    total += area[f];
+  const std::size_t nf = mesh.faces.size();
+  std::vector<double> start(nf + 1, 0.0);  // laid-out area before each face
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, nf, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t f = r.begin(); f != r.end(); ++f) {
+          const Vec3i& face = mesh.faces[f];
+          const Vec3d a = vertexOf(mesh, face[0]);
+          start[f + 1] =
+              0.5 * (vertexOf(mesh, face[1]) - a).cross(vertexOf(mesh, face[2]) - a).norm();
+        }
+      });
+  std::size_t last = nf;  // the last face with an area: it takes what rounding leaves over
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (start[f + 1] > 0.0) last = f;
+    start[f + 1] += start[f];
   }
-  if (total <= 0.0 || count == 0) return;
+  const double total = start[nf];
+  if (!(total > 0.0) || count == 0) return;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double step = total / static_cast<double>(count);
-  double next = unit(rng) * step;  // position of the next cut along the laid-out area
-  double start = 0.0;
-  std::size_t made = 0;
-  out.points.reserve(out.points.size() + count);
-  out.vertex.reserve(out.vertex.size() + count);
-  for (std::size_t f = 0; f < mesh.faces.size() && made < count; ++f) {
-    if ((f & 0xffff) == 0) progress.checkCancelled();
-    const double end = start + area[f];
-    if (next < end) {
-      const Vec3i& face = mesh.faces[f];
-      const Vec3d a = vertexOf(mesh, face[0]), b = vertexOf(mesh, face[1]),
-                  c = vertexOf(mesh, face[2]);
-      while (next < end && made < count) {
-        const double s = std::sqrt(unit(rng));
-        const double t = unit(rng);
-        out.points.push_back((1.0 - s) * a + s * (1.0 - t) * b + s * t * c);
-        out.vertex.push_back(-1);
-        ++made;
-        next += step;
-      }
-    }
-    start = end;
-  }
-  // Rounding can leave the last cut just past the end: give it to the largest face.
-  if (made < count) {
-    const auto f =
-        static_cast<std::size_t>(std::max_element(area.begin(), area.end()) - area.begin());
-    const Vec3i& face = mesh.faces[f];
-    while (made < count) {
-      const double s = std::sqrt(unit(rng));
-      const double t = unit(rng);
-      out.points.push_back((1.0 - s) * vertexOf(mesh, face[0]) +
-                           s * (1.0 - t) * vertexOf(mesh, face[1]) +
-                           s * t * vertexOf(mesh, face[2]));
-      out.vertex.push_back(-1);
-      ++made;
-    }
-  }
+  const double first = unit(rng) * step;  // position of cut 0 along the laid-out area
+  const std::uint64_t stream = rng();
+  // The number of cuts before position x; monotonic in x, so the faces'
+  // ranges of cuts tile [0, count).
+  auto cutsBefore = [&](double x) -> std::size_t {
+    if (x <= first) return 0;
+    return std::min(count, static_cast<std::size_t>(std::ceil((x - first) / step)));
+  };
+  const std::size_t base = out.points.size();
+  out.points.resize(base + count);
+  out.vertex.resize(base + count, -1);
+  std::atomic<bool> stop{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last + 1, 2048),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      if (stop.load(std::memory_order_relaxed)) return;
+                      if (progress.cancelled()) {
+                        stop = true;
+                        return;
+                      }
+                      for (std::size_t f = r.begin(); f != r.end(); ++f) {
+                        const std::size_t lo = cutsBefore(start[f]);
+                        const std::size_t hi = f == last ? count : cutsBefore(start[f + 1]);
+                        if (lo >= hi) continue;
+                        const Vec3i& face = mesh.faces[f];
+                        const Vec3d a = vertexOf(mesh, face[0]), b = vertexOf(mesh, face[1]),
+                                    c = vertexOf(mesh, face[2]);
+                        for (std::size_t k = lo; k < hi; ++k) {
+                          const double sq = std::sqrt(hashUnit(stream, 2 * k));
+                          const double t = hashUnit(stream, 2 * k + 1);
+                          out.points[base + k] = (1.0 - sq) * a + sq * (1.0 - t) * b + sq * t * c;
+                        }
+                      }
+                    });
+  if (stop) throw Cancelled();
 }
 
 }  // namespace

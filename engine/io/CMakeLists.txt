@@ -4,6 +4,7 @@ headscan_engine_stage(io
   SOURCES
     io_detail.cpp
     mesh_io.cpp
+    point_cloud_io.cpp
     ply_reader.cpp
     ply_writer.cpp
     obj_io.cpp

@@ -38,23 +38,6 @@ TriangleMesh readMesh(const fs::path& file, MeshReadReport* report) {
   return readOff(file, bytes, report);
 }
 
-PointCloud readPointCloud(const fs::path& file, MeshReadReport* report) {
-  const std::string ext = lowerExtension(file);
-  if (report) report->format = ext;
-  if (ext == "pcd") return readPcd(file, readFileBytes(file), report);
-  if (ext == "ply") return readPlyPointCloud(file, readFileBytes(file), report);
-  if (ext == "obj" || ext == "stl" || ext == "off") {
-    // A mesh read as a cloud: its vertices, with normals and colours.
-    TriangleMesh m = readMesh(file, report);
-    PointCloud c;
-    c.points = std::move(m.vertices);
-    c.normals = std::move(m.normals);
-    c.colors = std::move(m.colors);
-    return c;
-  }
-  unknownExtension(file, (std::string("readable: ") + kReadable).c_str());
-}
-
 bool isPointCloudFile(const fs::path& file) {
   const std::string ext = lowerExtension(file);
   if (ext == "pcd") return true;

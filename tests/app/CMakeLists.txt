@@ -10,7 +10,7 @@ headscan_test(test_cli_simulate
   DEPS headscan::engine_session nlohmann_json::nlohmann_json)
 headscan_test(test_cli_compare
   SOURCES cli_compare_test.cpp
-  DEPS headscan::engine_io nlohmann_json::nlohmann_json)
+  DEPS headscan::engine_io headscan::engine_meshing nlohmann_json::nlohmann_json)
 headscan_test(test_cli_mesh
   SOURCES cli_mesh_test.cpp
   DEPS headscan::engine_io nlohmann_json::nlohmann_json)

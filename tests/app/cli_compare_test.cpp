@@ -5,14 +5,18 @@
 
 #include <Eigen/Geometry>
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "engine/io/mesh_io.h"
+#include "engine/meshing/primitives.h"
 #include "tests/support/test_support.h"
 
 namespace headscan {
@@ -31,31 +35,8 @@ std::string command(const std::filesystem::path& a, const std::filesystem::path&
   return s.str();
 }
 
-// An octahedron subdivided `levels` times onto a sphere (closed, outward).
 TriangleMesh sphere(int levels, double radius) {
-  TriangleMesh m;
-  std::vector<Vec3d> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<Vec3i> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                          {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto at = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      if (auto it = mid.find(key); it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<Vec3i> next;
-    for (const Vec3i& t : f) {
-      const int ab = at(t[0], t[1]), bc = at(t[1], t[2]), ca = at(t[2], t[0]);
-      next.insert(next.end(), {{t[0], ab, ca}, {t[1], bc, ab}, {t[2], ca, bc}, {ab, bc, ca}});
-    }
-    f = std::move(next);
-  }
-  for (const Vec3d& p : v)
-    m.vertices.push_back((radius * p).cast<float>());
-  m.faces = f;
-  return m;
+  return icosphere(levels, radius);
 }
 
 TEST(CliCompare, JsonHasBothDirectionsHausdorffAndTheDiagonal) {
@@ -148,6 +129,72 @@ TEST(CliCompare, ReportWritesStatsHistogramColouredPlyAndHtml) {
   } else {
     EXPECT_NE(html.str().find("xvfb-run"), std::string::npos);  // says why there are no views
   }
+}
+
+// Output (stdout and stderr) of a shell command line, and its exit code.
+std::string shell(const std::string& line, int* exit_code = nullptr) {
+  std::string out;
+  int status = -1;
+  if (FILE* pipe = popen((line + " 2>&1").c_str(), "r")) {
+    char buffer[4096];
+    while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe))
+      out.append(buffer, n);
+    status = pclose(pipe);
+  }
+  if (exit_code) *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+// What the dynamic loader maps for the `headscan` executable, without running
+// it (LD_TRACE_LOADED_OBJECTS is what ldd sets).
+std::string loadedLibraries() {
+  return shell("LD_TRACE_LOADED_OBJECTS=1 " + quoted(test::cliPath()));
+}
+
+// Start-up is a fifth of a 1M-sample compare when every verb's libraries are
+// loaded (app/CMakeLists.txt): the headscan front must stay free of them.
+TEST(CliCompare, TheFrontLoadsNeitherPclNorVtk) {
+  const std::string libs = loadedLibraries();
+  ASSERT_NE(libs.find("libembree3"), std::string::npos) << libs;  // the trace did run
+  EXPECT_EQ(libs.find("libpcl"), std::string::npos) << libs;
+  EXPECT_EQ(libs.find("libvtk"), std::string::npos) << libs;
+  EXPECT_EQ(libs.find("libOpenNI"), std::string::npos) << libs;
+  EXPECT_LT(std::count(libs.begin(), libs.end(), '\n'), 20) << libs;
+}
+
+TEST(CliCompare, TheFrontHandsOtherVerbsToTheFullProgram) {
+  auto r = test::runCli("--help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* verb : {"compare", "mesh-info", "make-head", "select"})
+    EXPECT_NE(r.out.find(verb), std::string::npos) << verb << " missing from\n" << r.out;
+  const auto dir = test::scratchDir("cli_compare_front");
+  writeMesh(dir / "a.ply", sphere(2, 1.0));
+  r = test::runCli("mesh-info " + quoted(dir / "a.ply") + " --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("162"), std::string::npos) << r.out;  // 162 vertices at level 2
+  r = test::runCli("no-such-verb");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_FALSE(r.err.empty());
+  r = test::runCli("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("headscan"), std::string::npos) << r.out;
+}
+
+TEST(CliCompare, AMissingViewModuleIsAClearError) {
+  const auto dir = test::scratchDir("cli_compare_module");
+  writeMesh(dir / "a.ply", sphere(2, 1.0));
+  // DISPLAY is set so that views are asked for; the module named is not
+  // there, so nothing ever connects to that display.
+  const std::filesystem::path missing = dir / "nowhere" / "headscan_report_views.so";
+  const std::string line =
+      "env DISPLAY=:999 HEADSCAN_REPORT_MODULE=" + quoted(missing) + " " + quoted(test::cliPath()) +
+      " " + command(dir / "a.ply", dir / "a.ply", "--report " + quoted(dir / "rep3") + " -q");
+  int status = -1;
+  const std::string out = shell(line, &status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("headscan_report_views.so"), std::string::npos) << out;
+  EXPECT_NE(out.find("HEADSCAN_REPORT_MODULE"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "rep3" / "stats.json"));  // written before the views
 }
 
 TEST(CliCompare, BadInputIsOneClearLine) {

@@ -8,9 +8,13 @@
 
 #include <gtest/gtest.h>
 #include <pty.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <thread>
@@ -313,6 +317,83 @@ TEST(SerialRobotFaults, ReplugOfARebootedBoardKeepsTimeAndTicksRunning) {
   for (const StreamGap& g : got.gaps)
     marked |= g.stream == "odometry" && g.reason == "disconnect";
   EXPECT_TRUE(marked);
+}
+
+TEST(SerialRobotFaults, ReplugOfAnotherVersionIsRefusedAndTheGapClosed) {
+  EmulatedBoard board(boardOptions("serial_replug_version"));
+  auto robot = SerialRobot::open(board.devicePath(), fastOptions());
+  robot->start(13, 16);
+  RobotSamples got;
+  collect(*robot, got, 0.3);
+  board.setProtocolVersion(2);  // someone flashed other firmware while it was out
+  board.disconnect(0.2);
+  collect(*robot, got, 0.8);
+  const SerialLinkStats st = robot->stats();
+  EXPECT_FALSE(st.connected);
+  EXPECT_NE(st.last_error.find("protocol version 2"), std::string::npos) << st.last_error;
+  // The driver gave up: the open gap is reported, still open (t_end = t_start).
+  bool open_gap = false;
+  for (const StreamGap& g : got.gaps)
+    open_gap |= g.reason == "disconnect" && g.t_end == g.t_start && g.stream == "imu";
+  EXPECT_TRUE(open_gap);
+  EXPECT_NE(robot->describe().find("disconnected"), std::string::npos);
+  EXPECT_THROW(robot->start(13, 16), InputError);
+}
+
+TEST(EmulatedBoardExe, PrintsItsPathAndServesTheProtocol) {
+  const std::string link = (test::scratchDir("serial_exe") / "ttyEMU0").string();
+  int out[2], in[2];
+  ASSERT_EQ(::pipe(out), 0);
+  ASSERT_EQ(::pipe(in), 0);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
+  posix_spawn_file_actions_adddup2(&fa, in[0], 0);
+  posix_spawn_file_actions_addclose(&fa, out[0]);
+  posix_spawn_file_actions_addclose(&fa, in[1]);
+  std::string exe = HEADSCAN_EMULATED_BOARD_EXE;
+  std::vector<std::string> args = {exe, "--link", link, "--run-s", "5"};
+  std::vector<char*> argv;
+  for (auto& a : args)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(out[1]);
+  ::close(in[0]);
+  FILE* child_out = ::fdopen(out[0], "r");
+  char line[512] = {};
+  ASSERT_NE(std::fgets(line, sizeof line, child_out), nullptr);
+  EXPECT_EQ(std::string(line), link + "\n");
+  {
+    auto robot = SerialRobot::open(link, fastOptions());
+    robot->start(13, 16);
+    RobotSamples got;
+    collect(*robot, got, 0.4);
+    EXPECT_GT(got.imu.size(), 15u);
+    // A fault typed on its stdin reaches the stream.
+    const std::string cmd = "drop 3\n";
+    ASSERT_EQ(::write(in[1], cmd.data(), cmd.size()), static_cast<ssize_t>(cmd.size()));
+    collect(*robot, got, 0.4);
+    EXPECT_EQ(robot->stats().lost_imu + robot->stats().lost_odometry, 3u);
+    robot->stop();
+  }
+  const std::string quit = "quit\n";
+  ASSERT_EQ(::write(in[1], quit.data(), quit.size()), static_cast<ssize_t>(quit.size()));
+  ::close(in[1]);
+  int status = 0;
+  const auto t0 = Clock::now();
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (Clock::now() - t0 > std::chrono::seconds(3)) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      FAIL() << "headscan-emulated-board did not quit";
+    }
+    sleepS(0.01);
+  }
+  std::fclose(child_out);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 }
 
 TEST(SerialRobotSafety, EmergencyStopHaltsTheMotorsWithin100ms) {
