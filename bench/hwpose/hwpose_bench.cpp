@@ -16,6 +16,9 @@
 
 #include "devices/sim/simulator.h"
 #include "engine/fusion/hardware_pose.h"
+#include "engine/fusion/kinect_fusion.h"
+#include "engine/fusion/reconstruction.h"
+#include "engine/session/session.h"
 
 using namespace headscan;
 
@@ -103,6 +106,51 @@ Figures evaluate(const sim::ScanSimulation& sim, const fusion::HardwarePoseOptio
   return f;
 }
 
+// The fusion loop over a recorded session with the hardware pose of `mode`,
+// the paper's absolute 0.8 / 0.2 blend (or `weights`): ATE against the
+// session's ground truth, frames lost.
+void blendedRun(const std::string& dir, const std::vector<std::string>& modes, double icp_w,
+                int max_frames) {
+  const Session session = Session::open(dir);
+  std::printf(
+      "\nsession %s, KinectFusion with the %.1f/%.1f absolute blend (FusionParams "
+      "defaults otherwise)\n\n",
+      dir.c_str(), icp_w, 1 - icp_w);
+  std::printf("| hardware pose | frames | lost | ATE mm (fused) | ATE mm (hardware only) |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (const auto& mode : modes) {
+    fusion::HardwarePoseOptions o;
+    o.mode = fusion::hardwarePoseModeFromString(mode);
+    if (g_tau >= 0) o.heading_odometry_tau_s = g_tau;
+    const fusion::HardwarePoseEstimator hw(session.manifest(), session.imu(), session.odometry(),
+                                           o);
+    fusion::FusionParams params;
+    params.pose.icp_weight = icp_w;
+    params.pose.hardware_weight = 1 - icp_w;
+    params.pose.mode = fusion::BlendMode::Absolute;
+    const Pose first = hw.poseAt(session.frame(0).t).value_or(Pose::Identity());
+    params = fusion::placeVolume(session, params, first);
+    fusion::KinectFusion kf(params, session.manifest().intrinsics);
+    kf.setInitialPose(first);
+    std::map<int, Pose> fused, hw_only;
+    int lost = 0;
+    const int n =
+        max_frames > 0 ? std::min(max_frames, session.frameCount()) : session.frameCount();
+    for (int i = 0; i < n; ++i) {
+      const auto& rec = session.frame(i);
+      const auto p = hw.poseAt(rec.t);
+      const fusion::FrameResult r = kf.processFrame(session.loadDepth(i), p, rec.index);
+      fused[rec.index] = r.pose;
+      if (p) hw_only[rec.index] = *p;
+      lost += r.record.state == TrackingState::Lost;
+    }
+    std::printf("| %s | %d | %d | %.2f | %.2f |\n", mode.c_str(), n, lost,
+                1000 * fusion::absoluteTrajectoryRmse(fused, session, false),
+                1000 * fusion::absoluteTrajectoryRmse(hw_only, session, false));
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +158,8 @@ int main(int argc, char** argv) {
   std::vector<sim::SceneKind> scenes{sim::SceneKind::Table, sim::SceneKind::Seated};
   std::vector<std::string> modes{"legacy", "causal", "offline"};
   bool modes_given = false;
+  std::string session_dir;
+  double icp_weight = 0.8;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) {
@@ -123,6 +173,10 @@ int main(int argc, char** argv) {
       g_tau = std::atof(argv[++i]);
     } else if (a == "--kp-mag" && i + 1 < argc) {
       g_kp_mag = std::atof(argv[++i]);
+    } else if (a == "--session" && i + 1 < argc) {
+      session_dir = argv[++i];
+    } else if (a == "--icp-weight" && i + 1 < argc) {
+      icp_weight = std::atof(argv[++i]);
     } else if (a == "--dump") {
       g_dump = true;
     } else if (a == "--mode" && i + 1 < argc) {
@@ -132,9 +186,14 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_hwpose [--seeds N] [--frames N] [--scene table|seated|both] "
-                   "[--mode legacy|causal|offline]...\n");
+                   "[--mode legacy|causal|offline]... [--session DIR [--icp-weight W]] [--tau S] "
+                   "[--dump]\n");
       return 2;
     }
+  }
+  if (!session_dir.empty()) {
+    blendedRun(session_dir, modes, icp_weight, frames == 300 ? 0 : frames);
+    return 0;
   }
   std::printf(
       "hardware-only pose vs ground truth, %d frames a session (headscan simulate "

@@ -15,3 +15,9 @@ endif()
 headscan_test(test_engine_fusion
   SOURCES ${fusion_test_sources}
   DEPS headscan::engine_fusion)
+# The hardware pose on the simulator's robot and IMU (no rendering).
+if(TARGET headscan_devices_sim AND EXISTS ${PROJECT_SOURCE_DIR}/engine/robot/CMakeLists.txt)
+  headscan_test(test_engine_fusion_hardware_sim
+    SOURCES hardware_pose_sim_test.cpp
+    DEPS headscan::engine_fusion headscan::devices)
+endif()
