@@ -440,6 +440,10 @@ EmulatedBoard::EmulatedBoard(const EmulatedBoardOptions& options)
     throw InputError(std::string("emulated board"), "run_s must be in (0, 3600]");
   if (options.protocol_version < 0 || options.protocol_version > 255)
     throw InputError(std::string("emulated board"), "protocol_version must be in 0..255");
+  if (const std::string why = options.robot.wheels.validate(); !why.empty())
+    throw InputError(std::string("emulated board robot"), why);
+  if (!(options.sensor_height_m > 0.1) || options.sensor_height_m > 3)
+    throw InputError(std::string("emulated board"), "sensor_height_m must be in (0.1, 3] m");
   if (const std::string why = options.imu.validate(); !why.empty())
     throw InputError(std::string("emulated board imu"), why);
   if (!(options.imu.rate_hz <= 1000) || !(options.robot.control_rate_hz >= 1))

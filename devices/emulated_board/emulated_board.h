@@ -17,6 +17,9 @@
 // cumulative). When halted (emergency stop, watchdog, end of the run) the
 // streams go on with the robot standing still: zero rate, gravity and the
 // Earth field at the pose where it stopped, without noise.
+// Speeds the simulator cannot drive (equal ones, a straight line, or
+// outside (0, 200] rpm) are answered with Ack "bad payload", where the real
+// firmware would drive them.
 
 #include <Eigen/Core>
 #include <chrono>

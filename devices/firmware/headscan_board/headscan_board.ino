@@ -107,7 +107,11 @@ uint16_t crc16(const uint8_t* p, uint8_t n, uint16_t crc) {
   return crc;
 }
 
-void sendFrame(uint8_t type, const uint8_t* payload, uint8_t n) {
+// The AVR core's transmit buffer holds 64 bytes (5.6 ms at 115200 baud).
+// Stream frames are droppable: when the host stopped reading they are lost
+// (their sequence number is used, so the host sees the loss) rather than
+// blocking the control loop. Hello, Status and Ack wait for room.
+void sendFrame(uint8_t type, const uint8_t* payload, uint8_t n, bool droppable = false) {
   uint8_t h[10];
   const uint32_t t = micros();
   const uint16_t seq = g_seq[type]++;
@@ -116,9 +120,7 @@ void sendFrame(uint8_t type, const uint8_t* payload, uint8_t n) {
   h[6] = t; h[7] = t >> 8; h[8] = t >> 16; h[9] = t >> 24;
   uint16_t crc = crc16(h + 2, 8, 0xFFFF);
   crc = crc16(payload, n, crc);
-  // A host that stopped reading must not block the control loop: drop the
-  // frame (its sequence number is used, so the host sees the loss).
-  if (Serial.availableForWrite() < n + 12) return;
+  if (droppable && Serial.availableForWrite() < n + 12) return;
   Serial.write(h, 10);
   Serial.write(payload, n);
   Serial.write((uint8_t)crc);
@@ -210,7 +212,7 @@ bool readRegs(uint8_t addr, uint8_t reg, uint8_t* out, uint8_t n) {
   Wire.beginTransmission(addr);
   Wire.write(reg);
   if (Wire.endTransmission(false) != 0) return false;
-  if (Wire.requestFrom(addr, n) != n) return false;
+  if (Wire.requestFrom((int)addr, (int)n) != n) return false;
   for (uint8_t i = 0; i < n; ++i) out[i] = Wire.read();
   return true;
 }
@@ -249,12 +251,12 @@ void sendImu() {
   b.u16((m[0] << 8) | m[1]);  // x (big-endian)
   b.u16((m[4] << 8) | m[5]);  // y
   b.u16((m[2] << 8) | m[3]);  // z
-  sendFrame(T_IMU, b.b, b.n);
+  sendFrame(T_IMU, b.b, b.n, true);
 }
 
 void sendOdometry(int32_t l, int32_t r) {
   Buf b; b.u32(l); b.u32(r);
-  sendFrame(T_ODOMETRY, b.b, b.n);
+  sendFrame(T_ODOMETRY, b.b, b.n, true);
 }
 
 // ---- host commands -----------------------------------------------------------------
