@@ -474,12 +474,17 @@ void readBody(const fs::path& file, const Header& h, Source& src, bool wantFaces
         if (countValue < 0)
           throw InputError(
               file, "negative list length in element '" + e.name + "' " + std::to_string(item));
+        // Each list item needs at least one byte; checked before growing
+        // anything, and before the conversion, which is undefined for an ASCII
+        // count beyond uint64 such as 1.5e71 (found by tests/fuzz/fuzz_ply).
+        if (countValue > static_cast<double>(src.remaining()))
+          throw InputError(
+              file, "truncated body: a list of " +
+                        (countValue < 1e15 ? std::to_string(static_cast<std::uint64_t>(countValue))
+                                           : std::string("more than 10^15")) +
+                        " items in element '" + e.name + "' " + std::to_string(item) +
+                        " runs past the end of the file");
         const auto count = static_cast<std::uint64_t>(countValue);
-        // Each list item needs at least one byte; checked before growing anything.
-        if (count > src.remaining())
-          throw InputError(file, "truncated body: a list of " + std::to_string(count) +
-                                     " items in element '" + e.name + "' " + std::to_string(item) +
-                                     " runs past the end of the file");
         const bool keep = static_cast<int>(pi) == indexProp;
         if (!keep) {
           for (std::uint64_t k = 0; k < count; ++k)

@@ -2,6 +2,7 @@
 // Every field read is type-checked; a wrong one is an InputError naming the
 // file and the field, never a silent default.
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/error.h"
@@ -72,6 +73,37 @@ json object(const json& obj, const char* key, const std::string& source) {
   if (!v || v->is_null()) return json::object();
   if (!v->is_object()) fieldError(source, key, "must be a JSON object, found " + typeName(*v));
   return *v;
+}
+
+// Deeper nesting than any manifest has (ours are 4 levels deep; stage records
+// add a few). nlohmann copies and compares trees recursively, so a manifest of
+// 20,000 nested brackets (40 KB) overflowed the stack in fromJson, and a few
+// thousand made dump(2) write megabytes of indentation (found by
+// tests/fuzz/fuzz_manifest).
+constexpr std::size_t kMaxManifestDepth = 64;
+
+/// Deepest nesting of arrays and objects in JSON text, brackets inside
+/// strings not counted. Linear, and needs no parsing.
+std::size_t nestingDepth(const std::string& text) {
+  std::size_t depth = 0, deepest = 0;
+  bool inString = false, escaped = false;
+  for (const char c : text) {
+    if (inString) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
 }
 
 }  // namespace
@@ -191,6 +223,10 @@ namespace session_detail {
 SessionManifest readManifestFile(const std::filesystem::path& file) {
   const std::string content = readWholeFile(file);
   if (content.empty()) throw InputError(file, "is empty (expected the session's JSON manifest)");
+  if (const std::size_t depth = nestingDepth(content); depth > kMaxManifestDepth)
+    throw InputError(file, "JSON nested " + std::to_string(depth) +
+                               " levels deep; a manifest has at most " +
+                               std::to_string(kMaxManifestDepth));
   json j;
   try {
     j = json::parse(content);

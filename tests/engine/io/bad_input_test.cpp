@@ -171,6 +171,12 @@ TEST_F(BadInputTest, PlyIndicesBeyondIntAreOutOfRange) {
                   "out of range");
   expectMeshError(file("nan.ply", head + "float vertex_indices\n" + verts + "3 0 1 nan\n"),
                   "out of range");
+  // A list length beyond uint64 (an ASCII count "1.5e71"): converting it was
+  // undefined too.
+  expectMeshError(file("count.ply", head + "int vertex_indices\n" + verts + "1.5e71 0 1 2\n"),
+                  "truncated body: a list of more than 10^15 items");
+  expectMeshError(file("count2.ply", head + "int vertex_indices\n" + verts + "40 0 1 2\n"),
+                  "truncated body: a list of 40 items");
   expectMeshError(file("strip.ply",
                        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                        "property float y\nproperty float z\nelement tristrips 1\n"

@@ -186,6 +186,28 @@ TEST(SessionBadInput, NumberTooLargeForADoubleIsMalformedJson) {
   EXPECT_TRUE(containsText(e, "1e400")) << e;
 }
 
+// Found by tests/fuzz/fuzz_manifest: 20,000 nested brackets in a stage record
+// overflowed the stack (nlohmann copies trees recursively). Refused before
+// parsing now, with the depth in the message.
+TEST(SessionBadInput, DeeplyNestedJsonIsRefused) {
+  const auto dir = goodSession("bad_json_deep");
+  std::string text = slurp(dir / "manifest.json");
+  const auto at = text.find("\"frame_rate_hz\"");
+  ASSERT_NE(at, std::string::npos);
+  const int levels = 200000;
+  text.insert(at, "\"deep\": " + std::string(levels, '[') + std::string(levels, ']') + ", ");
+  spit(dir / "manifest.json", text);
+  const std::string e = openError(dir);
+  EXPECT_TRUE(containsText(e, "manifest.json: JSON nested 200001 levels deep")) << e;
+
+  // Brackets inside strings are text, not nesting.
+  std::string good = slurp(dir / "manifest.json");
+  good.erase(at, std::string("\"deep\": ").size() + 2 * levels + 2);
+  good.insert(at, "\"text\": \"" + std::string(1000, '[') + "\\\"{{\", ");
+  spit(dir / "manifest.json", good);
+  EXPECT_NO_THROW(Session::open(dir));
+}
+
 TEST(SessionBadInput, WrongTypedFieldsAreNamed) {
   const auto dir = goodSession("bad_types");
   const std::string good = slurp(dir / "manifest.json");
