@@ -14,6 +14,8 @@ add_executable(headscan
   cli/verb_prepare_print.cpp
   cli/verb_print.cpp
   cli/verb_run.cpp
+  cli/verb_record.cpp
+  cli/verb_devices.cpp
 )
 target_include_directories(headscan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(headscan PRIVATE headscan::report headscan::engine headscan::devices CLI11::CLI11 nlohmann_json::nlohmann_json)

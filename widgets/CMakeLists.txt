@@ -116,7 +116,7 @@ target_link_libraries(headscan_widgets
     Qt${QT_VERSION_MAJOR}::Widgets Qt${QT_VERSION_MAJOR}::Concurrent
     headscan::engine_core headscan::engine_io ${HEADSCAN_WIDGETS_WIZARD_LIBS}
   PRIVATE
-    ${VTK_LIBRARIES} PkgConfig::LIBUSB)
+    ${VTK_LIBRARIES} headscan::devices_usb)
 headscan_set_warnings(headscan_widgets)
 # VTK's object factories (OpenGL rendering, interactor styles) register
 # through generated init code; without it the render window has no backend.

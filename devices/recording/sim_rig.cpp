@@ -24,9 +24,13 @@ class SimCamera final : public DepthSource {
 
   std::optional<DepthFrame> next() override {
     const double fps = sim_.options().frame_rate_hz;
-    // A live camera exposes on its own clock; a frame whose time passed
-    // while we were busy is gone.
-    const auto due = static_cast<std::int64_t>(std::floor(rig_.runTime() * fps + 1e-9));
+    // A live camera exposes on its own clock and delivers each frame a fixed
+    // latency later; a frame whose time passed while we were busy is gone.
+    // Rendering takes time (15 ms idle, far more on a loaded machine), so the
+    // frame rendered is the first whose exposure comes after the render is
+    // expected to end: then it is handed out on time, as a camera's would be.
+    const double start = rig_.runTime();
+    const auto due = static_cast<std::int64_t>(std::ceil((start + 1.25 * renderS_) * fps - 1e-9));
     const std::int64_t tick = std::max(last_ + 1, due);
     if (tick >= sim_.frameCount()) return std::nullopt;
     sim_.renderFrame(static_cast<int>(tick), buffers_);
@@ -35,6 +39,9 @@ class SimCamera final : public DepthSource {
     f.t = sim_.frameTime(static_cast<int>(tick));
     f.ground_truth = sim_.cameraPose(f.t);
     sim_.renderer().toDepthImage(buffers_, f.depth);
+    // The estimate follows slow-downs at once and speed-ups gradually.
+    const double took = rig_.runTime() - start;
+    renderS_ = took > renderS_ ? took : 0.9 * renderS_ + 0.1 * took;
     // Rendered ahead of its exposure time: hold it until then, so it arrives
     // when a live camera's would.
     const double wait = f.t - rig_.runTime();
@@ -49,6 +56,7 @@ class SimCamera final : public DepthSource {
   sim::RenderBuffers buffers_;
   std::int64_t last_ = -1;
   int count_ = 0;
+  double renderS_ = 0.02;  // expected render time of a frame, seconds
 };
 
 /// Releases samples of one stream up to the run time, withholding those in

@@ -1,0 +1,182 @@
+// `headscan record` and `headscan devices` end to end through the built
+// executable: a simulated scan, a recording killed with SIGKILL mid-scan that
+// still opens and reconstructs, what `devices` says on this machine, and
+// clear errors for bad arguments.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "engine/session/session.h"
+#include "tests/support/test_support.h"
+
+namespace headscan {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Complete data lines of frames.csv: each is an acknowledged frame.
+int acknowledgedLines(const std::filesystem::path& session) {
+  const std::string text = slurp(session / "frames.csv");
+  int lines = 0;
+  for (const char c : text)
+    lines += c == '\n';
+  return lines > 0 ? lines - 1 : 0;  // minus the header
+}
+
+/// The largest "N acknowledged" the recorder printed on stderr.
+int lastPrintedAcknowledged(const std::string& err) {
+  static const std::regex re("record: ([0-9]+) acknowledged");
+  int best = -1;
+  for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator();
+       ++it)
+    best = std::max(best, std::stoi((*it)[1].str()));
+  return best;
+}
+
+TEST(CliRecord, SimulatedScanWithJsonResult) {
+  const auto dir = test::scratchDir("cli-record-sim");
+  const auto out = dir / "scan";
+  const auto r = test::runCli("record --camera sim --robot sim --frames 20 --out '" + out.string() +
+                              "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frames_captured"], 20);
+  EXPECT_EQ(j["stop_reason"], "frame limit");
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_NEAR(j["clock_offset_s"].get<double>(), -1000.25, 0.2);
+  const Session s = Session::open(out);
+  EXPECT_TRUE(s.warnings().empty()) << s.warnings().front();
+  EXPECT_EQ(s.frameCount(), j["frames_acknowledged"].get<int>());
+  EXPECT_EQ(s.manifest().device, "sim-kinect2");
+  EXPECT_GT(s.imu().size(), 0u);
+  EXPECT_NE(r.err.find("acknowledged"), std::string::npos) << r.err;  // the counters
+}
+
+TEST(CliRecord, KilledMidScanKeepsEveryAcknowledgedFrameAndReconstructs) {
+  const auto dir = test::scratchDir("cli-record-kill");
+  const auto out = dir / "scan";
+  const auto errFile = dir / "record.err";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int err = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 0);
+    ::dup2(null, 1);
+    ::dup2(err, 2);
+    const std::string cli = test::cliPath().string();
+    ::execl(cli.c_str(), cli.c_str(), "record", "--camera", "sim", "--robot", "sim", "--frames",
+            "3000", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Kill it once it has acknowledged a dozen frames and printed its counters.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int seen = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    seen = std::filesystem::exists(out / "frames.csv") ? acknowledgedLines(out) : 0;
+    if (seen >= 12 && lastPrintedAcknowledged(slurp(errFile)) > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const int printed = lastPrintedAcknowledged(slurp(errFile));
+  seen = acknowledgedLines(out);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the recorder ended before the kill: " << slurp(errFile);
+  ASSERT_GE(seen, 12) << slurp(errFile);
+  ASSERT_GT(printed, 0);
+
+  const Session s = Session::open(out);  // no error ...
+  EXPECT_FALSE(s.manifest().complete);
+  bool warned = false;  // ... but a warning that it was not closed
+  for (const std::string& w : s.warnings())
+    warned = warned || w.find("not closed normally") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_GE(s.frameCount(), seen);
+  EXPECT_GE(s.frameCount(), printed);
+  for (int i = 0; i < s.frameCount(); ++i)
+    EXPECT_EQ(s.frame(i).index, i);  // nothing missing in between
+  EXPECT_GT(s.imu().size(), 0u);
+
+  const auto mesh = dir / "mesh.ply";
+  const auto rec = test::runCli("reconstruct '" + out.string() + "' --out '" + mesh.string() +
+                                "' --voxel 0.004 --size 0.5 --frames 12 --json");
+  ASSERT_EQ(rec.exit_code, 0) << rec.err;
+  EXPECT_GT(nlohmann::json::parse(rec.out)["triangles"].get<int>(), 1000);
+}
+
+TEST(CliDevices, SaysWhatIsAttachedAndThatTheSimulatorIsAvailable) {
+  const auto r = test::runCli("devices --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["simulated"]["available"].get<bool>());
+  EXPECT_TRUE(j["usb"].contains("devices"));
+  ASSERT_EQ(j["cameras"].size(), 2u);
+  EXPECT_EQ(j["cameras"][0]["driver"], "openni2");
+  EXPECT_EQ(j["cameras"][1]["driver"], "kinect2");
+  const auto text = test::runCli("devices");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("The simulated camera and robot are available"), std::string::npos);
+  if (!std::filesystem::exists("/dev/bus/usb")) {
+    // This machine (a container): nothing can be attached, and it says so.
+    EXPECT_FALSE(j["summary"]["camera_attached"].get<bool>());
+    EXPECT_FALSE(j["summary"]["board_attached"].get<bool>());
+    EXPECT_TRUE(j["usb"].contains("error"));
+    EXPECT_NE(text.out.find("No depth camera is attached."), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("No robot board is attached."), std::string::npos) << text.out;
+  }
+}
+
+TEST(CliRecord, BadArgumentsGiveClearErrors) {
+  const auto dir = test::scratchDir("cli-record-bad");
+  const std::string out = " --out '" + (dir / "s").string() + "'";
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"--camera realsense --robot sim" + out, "--camera: unknown camera 'realsense'"},
+      {"--camera sim --robot ttyACM0" + out, "--robot: 'ttyACM0' is not a device path"},
+      {"--camera sim --robot sim --rpm 13" + out, "--rpm: expected two wheel speeds"},
+      {"--camera sim --robot sim --frames -3" + out, "--frames: must not be negative"},
+      {"--camera sim --robot sim --queue 0" + out, "--queue: must be 1 to 10000"},
+      {"--camera sim --robot /dev/headscan-no-such-board" + out, "/dev/headscan-no-such-board"},
+  };
+  for (const Case& c : cases) {
+    const auto r = test::runCli("record " + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "s" / "manifest.json")) << c.args;
+  }
+  // A used directory is refused before any device is opened.
+  std::ofstream(dir / "notes.txt") << "keep me";
+  const auto used = test::runCli("record --camera sim --robot sim --out '" + dir.string() + "'");
+  EXPECT_EQ(used.exit_code, 1);
+  EXPECT_NE(used.err.find("not an empty directory"), std::string::npos) << used.err;
+  // Required options.
+  EXPECT_NE(test::runCli("record --camera sim" + out).exit_code, 0);
+  if (!std::filesystem::exists("/dev/bus/usb")) {
+    const auto r = test::runCli("record --camera openni2 --robot none" + out);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("openni2"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no OpenNI2 depth camera is attached"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace headscan
