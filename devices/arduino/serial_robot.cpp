@@ -194,6 +194,16 @@ struct SerialRobot::Impl {
     return us * 1e-6;
   }
 
+  /// Host minus board time: the smallest seen (the least-delayed frame),
+  /// following a slow drift of the two clocks upwards.
+  void noteClock(double board_t, Clock::time_point host) {
+    const double o = secondsSince(t_open, host) - board_t;
+    if (!host_minus_board || o < *host_minus_board)
+      host_minus_board = o;
+    else
+      *host_minus_board += 1e-4 * (o - *host_minus_board);
+  }
+
   /// A (re)connection to a board whose Hello arrived at raw time `t_us`.
   void adoptBoot(const Hello& h, std::uint32_t t_us, bool first) {
     const bool reset = !first && h.boot_id != boot_id;
@@ -213,8 +223,8 @@ struct SerialRobot::Impl {
     }
     hello = h;
     boot_id = h.boot_id;
-    boardSeconds(t_us);
     last_frame_host = Clock::now();
+    noteClock(boardSeconds(t_us), last_frame_host);
   }
 
   void openGap(StreamTrack& s, const std::string& reason) {
@@ -273,11 +283,7 @@ struct SerialRobot::Impl {
     }
     const double t = boardSeconds(f.t_us);
     last_frame_host = now;
-    const double o = secondsSince(t_open, now) - t;
-    if (!host_minus_board || o < *host_minus_board)
-      host_minus_board = o;
-    else
-      *host_minus_board += 1e-4 * (o - *host_minus_board);  // follow a slow drift
+    noteClock(t, now);
     switch (static_cast<MessageType>(f.type)) {
       case MessageType::Imu:
         if (auto raw = decodeImu(f)) {
@@ -603,9 +609,12 @@ nlohmann::json SerialRobot::robotJson() const {
   nlohmann::json j = toJson(g);
   j["model"] =
       "two-wheel differential drive, PID wheel speed loop (Arduino board " + h.boardId() + ")";
-  j["left_rpm"] = impl_->left_rpm;
-  j["right_rpm"] = impl_->right_rpm;
-  const double R = circleRadius(g, impl_->left_rpm, impl_->right_rpm);
+  // Before the first start the circle is the one of the paper's speeds.
+  const bool started = impl_->left_rpm != 0 || impl_->right_rpm != 0;
+  const double l = started ? impl_->left_rpm : 13.0, r = started ? impl_->right_rpm : 16.0;
+  j["left_rpm"] = l;
+  j["right_rpm"] = r;
+  const double R = circleRadius(g, l, r);
   if (std::isfinite(R) && R > 0) j["circle_radius_m"] = R;
   j["start_angle_rad"] = -M_PI / 2;
   // Default mount: the camera level at 1 m above the axle midpoint, looking

@@ -78,6 +78,9 @@ class SerialRobot : public RobotSource {
   ~SerialRobot() override;  // stops the wheels (Stop, then EmergencyStop) and joins the threads
 
   std::string describe() const override;
+  /// Wheels from the Hello; the speeds and circle of the last start (13 and
+  /// 16 rpm, the paper's, before the first); a default level mount at 1 m,
+  /// looking left, unless robot_overrides gives T_base_camera.
   nlohmann::json robotJson() const override;
   nlohmann::json sensorJson() const override;
   void start(double left_rpm, double right_rpm) override;

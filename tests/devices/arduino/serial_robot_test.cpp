@@ -148,6 +148,11 @@ TEST(SerialRobot, HandshakeStreamsAndManifestObjects) {
   EmulatedBoard board(boardOptions("serial_handshake"));
   auto robot = SerialRobot::open(board.devicePath(), fastOptions());
   EXPECT_NE(robot->describe().find("EMU-0001"), std::string::npos) << robot->describe();
+  // A recorder writes the manifest before it starts the wheels: both objects
+  // must already be complete, and the clock known from the Hello.
+  const auto before = fusion::RobotRig::fromJson(robot->robotJson(), "robotJson before start");
+  EXPECT_NEAR(before.circle_radius_m, 1.0, 0.01);  // 13 / 16 rpm on the emulator's wheels
+  EXPECT_NEAR(robot->boardTimeNow(), 0.0, 1.0);    // the emulated board booted just now
   EXPECT_NE(robot->describe().find("protocol 1"), std::string::npos);
   robot->start(13, 16);
   EXPECT_TRUE(board.motorsRunning());
