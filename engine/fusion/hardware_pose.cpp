@@ -463,9 +463,17 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   // odometry_scale_prior.
   tilt_sigma_rad_ = std::max(0.0017, sigma_b * std::sqrt(T0 / (T0 + driven_s)) / g);
   heading_sigma_rad_ = std::hypot(2.6 * tilt_sigma_rad_, 0.002);
-  const double sigma_psi = std::sqrt(2.0) * 0.005;
+  // Causal: the IMU heading at time t is as good as the tilt known by then
+  // (the offset's running estimate), so early headings weigh less.
+  auto headingSigmaAt = [&](double t) {
+    if (!causal) return 0.005;
+    const double driven = std::max(0.0, t - t_still_end);
+    const double tilt = std::max(0.0017, sigma_b * std::sqrt(T0 / (T0 + driven)) / g);
+    return std::max(0.005, std::hypot(2.6 * tilt, 0.002));
+  };
   const double prior_info = 1.0 / (o.odometry_scale_prior * o.odometry_scale_prior);
-  auto scaleFrom = [&](double d_odo, double d_imu) {
+  auto scaleFrom = [&](double d_odo, double d_imu, double t) {
+    const double sigma_psi = std::sqrt(2.0) * headingSigmaAt(t);
     const double info = d_odo * d_odo / (sigma_psi * sigma_psi);
     const double s = (prior_info + d_odo * d_imu / (sigma_psi * sigma_psi)) / (prior_info + info);
     return std::pair<double, double>{std::clamp(s, 0.8, 1.2), 1.0 / std::sqrt(prior_info + info)};
@@ -473,7 +481,8 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   double scale = 1.0;
   const std::size_t j0 = moving - 1;
   if (!causal) {
-    const auto [s, sig] = scaleFrom(psi_odo.back() - psi_odo[j0], psi_imu.back() - psi_imu[j0]);
+    const auto [s, sig] =
+        scaleFrom(psi_odo.back() - psi_odo[j0], psi_imu.back() - psi_imu[j0], odo.back().t);
     scale = s;
     scale_sigma_ = sig;
   }
@@ -486,7 +495,7 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
     double s_run = scale;
     for (std::size_t j = 1; j < no; ++j) {
       if (causal && j > j0)
-        s_run = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0]).first;
+        s_run = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0], odo[j].t).first;
       psi_w[j] = psi_w[j - 1] + s_run * (psi_odo[j] - psi_odo[j - 1]);
     }
     for (std::size_t j = 0; j < no; ++j)
@@ -496,8 +505,10 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
       for (std::size_t k = 1; k < no; ++k) {
         const std::size_t j = forward ? k : no - 1 - k;
         const std::size_t prev = forward ? j - 1 : j + 1;
-        const double a =
-            std::min(1.0, std::fabs(odo[j].t - odo[prev].t) / o.heading_odometry_tau_s);
+        // The IMU's pull weighs by its heading's variance (causal: less
+        // while the tilt is still being learnt).
+        const double tau = o.heading_odometry_tau_s * std::pow(headingSigmaAt(odo[j].t) / 0.005, 2);
+        const double a = std::min(1.0, std::fabs(odo[j].t - odo[prev].t) / tau);
         v[j] = v[prev] + a * (v[j] - v[prev]);
       }
     };
@@ -529,7 +540,7 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   base_.push_back({odo[0].t, start, p, 0.0});
   for (std::size_t j = 1; j < no; ++j) {
     if (causal && j > j0) {
-      const auto [s, sig] = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0]);
+      const auto [s, sig] = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0], odo[j].t);
       scale = s;
       scale_sigma_ = sig;
     }
