@@ -44,6 +44,7 @@ std::vector<std::string_view> words(std::string_view line) {
 PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
   PcdHeader h;
   std::vector<std::uint64_t> sizes, counts;
+  std::vector<std::string_view> fields, types;
   std::uint64_t width = 0, height = 1;
   bool havePoints = false;
   std::size_t pos = 0;
@@ -71,7 +72,11 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
       if (w.size() != 2 || !parseNumber(w[1], v))
         throw InputError(file, "bad " + std::string(w[0]) + " line " + shown(line));
     };
-    if (w[0] == "SIZE")
+    if (w[0] == "FIELDS")
+      fields.insert(fields.end(), w.begin() + 1, w.end());
+    else if (w[0] == "TYPE")
+      types.insert(types.end(), w.begin() + 1, w.end());
+    else if (w[0] == "SIZE")
       numbers(sizes);
     else if (w[0] == "COUNT")
       numbers(counts);
@@ -87,7 +92,7 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
       h.data = std::string(w[1]);
       h.bodyOffset = pos;
       break;
-    } else if (w[0] != "VERSION" && w[0] != "FIELDS" && w[0] != "TYPE" && w[0] != "VIEWPOINT") {
+    } else if (w[0] != "VERSION" && w[0] != "VIEWPOINT") {
       throw InputError(file, "not a PCD file (unknown header line " + shown(line) + ")");
     }
   }
@@ -96,11 +101,35 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
   if (counts.empty()) counts.assign(sizes.size(), 1);
   if (counts.size() != sizes.size())
     throw InputError(file, "SIZE and COUNT lines list different numbers of fields");
+  // PCL lays the point out from SIZE x COUNT but converts each field by the
+  // type it makes of TYPE and SIZE; where they disagree (a size of 0 or 3, a
+  // 'B' or an unknown letter) its reader works on sizes other than the
+  // buffer's, and the fuzzer saw the heap corrupted behind such files. So
+  // every field must be one PCL and this reader agree on.
+  if (fields.size() != sizes.size() || types.size() != sizes.size())
+    throw InputError(file, "FIELDS, SIZE and TYPE lines list different numbers of fields (" +
+                               std::to_string(fields.size()) + ", " + std::to_string(sizes.size()) +
+                               ", " + std::to_string(types.size()) + ")");
   for (std::size_t i = 0; i < sizes.size(); ++i) {
-    if (counts[i] > 1'000'000 || sizes[i] > 8)
-      throw InputError(file, "implausible field size or count in the PCD header");
+    const std::string_view t = types[i];
+    const std::uint64_t sz = sizes[i];
+    const bool sizeOk = sz == 1 || sz == 2 || sz == 4 || sz == 8;
+    const bool typeOk = t == "I" || t == "U" || (t == "F" && (sz == 4 || sz == 8));
+    if (!sizeOk || !typeOk)
+      throw InputError(file, "field " + shown(fields[i]) + " has TYPE " + shown(t) + " and SIZE " +
+                                 std::to_string(sz) +
+                                 " (I or U of 1, 2, 4 or 8 bytes, F of 4 or 8)");
+    if (counts[i] == 0 || counts[i] > 1'000'000)
+      throw InputError(file, "field " + shown(fields[i]) + " has COUNT " +
+                                 std::to_string(counts[i]) + " (1 to 1000000)");
     h.pointStep += sizes[i] * counts[i];
   }
+  // PCL keeps WIDTH and HEIGHT in 32 bits; larger values would wrap there.
+  if (width > 0x7fffffff || height > 0x7fffffff)
+    throw InputError(file, "WIDTH or HEIGHT beyond 2^31 in the PCD header");
+  if (havePoints && h.points != width * height)
+    throw InputError(file, "POINTS " + std::to_string(h.points) + " is not WIDTH x HEIGHT (" +
+                               std::to_string(width) + " x " + std::to_string(height) + ")");
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed")
     throw InputError(
         file, "unsupported PCD DATA " + shown(h.data) + " (ascii, binary or binary_compressed)");

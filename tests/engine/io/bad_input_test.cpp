@@ -205,6 +205,34 @@ TEST_F(BadInputTest, PcdDoubleBeyondFloatRangeIsDropped) {
   EXPECT_NE(report.warnings[0].find("dropped 1 of 3"), std::string::npos) << report.warnings[0];
 }
 
+// Found by tests/fuzz/fuzz_pcd: PCL was handed headers whose TYPE and SIZE
+// disagree (a field PCL converts with another size than the layout gives it)
+// and the heap was found corrupted behind such runs. Our header check refuses
+// them, naming the field, before PCL sees the file.
+TEST_F(BadInputTest, PcdFieldsPclWouldMisreadAreRefused) {
+  auto pcd = [&](const std::string& name, const std::string& fields, const std::string& size,
+                 const std::string& type, const std::string& count, const std::string& points) {
+    return file(name, "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " + type +
+                          "\nCOUNT " + count + "\nWIDTH 2\nHEIGHT 1\nPOINTS " + points +
+                          "\nDATA ascii\n1 2 3\n4 5 6\n");
+  };
+  const auto zero = pcd("zero.pcd", "x y z", "4 4 0", "F F B", "1 1 1", "2");
+  expectInputError([&] { readPointCloud(zero); }, zero, "field 'z' has TYPE 'B' and SIZE 0");
+  const auto f2 = pcd("f2.pcd", "x y z", "4 4 2", "F F F", "1 1 1", "2");
+  expectInputError([&] { readPointCloud(f2); }, f2, "field 'z' has TYPE 'F' and SIZE 2");
+  const auto three = pcd("three.pcd", "x y z", "4 4 3", "F F U", "1 1 1", "2");
+  expectInputError([&] { readPointCloud(three); }, three, "SIZE 3");
+  const auto fewer = pcd("fewer.pcd", "x y", "4 4 4", "F F F", "1 1 1", "2");
+  expectInputError([&] { readPointCloud(fewer); }, fewer, "different numbers of fields (2, 3, 3)");
+  const auto none = pcd("count0.pcd", "x y z", "4 4 4", "F F F", "1 0 1", "2");
+  expectInputError([&] { readPointCloud(none); }, none, "field 'y' has COUNT 0");
+  const auto pts = pcd("points.pcd", "x y z", "4 4 4", "F F F", "1 1 1", "3");
+  expectInputError([&] { readPointCloud(pts); }, pts, "POINTS 3 is not WIDTH x HEIGHT (2 x 1)");
+  // The same header with consistent fields reads.
+  EXPECT_EQ(readPointCloud(pcd("good.pcd", "x y z", "4 4 8", "F F F", "1 1 1", "2")).points.size(),
+            2u);
+}
+
 TEST_F(BadInputTest, ZeroAreaFacesWarnAndLoad) {
   const auto p = file("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 4\nf 1 2 3\n");
   MeshReadReport report;
