@@ -97,6 +97,7 @@ std::vector<fs::path> renderDistanceViews(const TriangleMesh& mesh,
   request.mesh = &mesh;
   request.range_lo_mm = range_mm.lo;
   request.range_hi_mm = range_mm.hi;
+  request.colour_percentile = options.colour_percentile;
   const int n = 256;
   request.lut_rgb.resize(3 * n);
   for (int i = 0; i < n; ++i) {

@@ -19,7 +19,7 @@ namespace headscan::report {
 
 /// Bumped whenever RenderViewsRequest or RenderViewsResult change, so that a
 /// stale module left beside a newer executable is refused, not misread.
-inline constexpr int kRenderViewsAbi = 1;
+inline constexpr int kRenderViewsAbi = 2;
 
 struct RenderViewsRequest {
   int abi = kRenderViewsAbi;
@@ -27,6 +27,7 @@ struct RenderViewsRequest {
   /// `lut_rgb`), optional vertex normals for smooth shading.
   const TriangleMesh* mesh = nullptr;
   double range_lo_mm = 0.0, range_hi_mm = 1.0;  // colour-bar range, millimetres
+  double colour_percentile = 0.99;              // which percentile range_hi_mm is, for the legend
   /// 256 RGB triples (0..255) from range_lo_mm to range_hi_mm: the report's
   /// colour map, computed by the caller so that the module needs no engine code.
   std::vector<unsigned char> lut_rgb;

@@ -2,7 +2,6 @@
 // This file is the module headscan_report_views.so (render_module.h says
 // why): nothing here is linked into the executables.
 
-#include <Eigen/Geometry>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -22,9 +21,11 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -130,12 +131,14 @@ std::vector<std::string> renderViews(const RenderViewsRequest& request) {
   const int h = request.image_size;
   const int w = h * 5 / 4;
   const double split = 0.8;  // left part: the model; right part: the colour bar
+  // The top band holds the captions, so that they never run over the model.
+  const double band = 0.14;
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(w, h);
   window->SetMultiSamples(0);
   vtkNew<vtkRenderer> scene;
-  scene->SetViewport(0.0, 0.0, split, 1.0);
+  scene->SetViewport(0.0, 0.0, split, 1.0 - band);
   scene->SetBackground(1.0, 1.0, 1.0);
   scene->AddActor(actor);
   vtkNew<vtkLightKit> lights;
@@ -143,8 +146,13 @@ std::vector<std::string> renderViews(const RenderViewsRequest& request) {
   vtkNew<vtkRenderer> side;
   side->SetViewport(split, 0.0, 1.0, 1.0);
   side->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkRenderer> top;
+  top->SetViewport(0.0, 1.0 - band, split, 1.0);
+  top->SetBackground(1.0, 1.0, 1.0);
+  top->InteractiveOff();
   window->AddRenderer(scene);
   window->AddRenderer(side);
+  window->AddRenderer(top);
 
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
@@ -175,13 +183,31 @@ std::vector<std::string> renderViews(const RenderViewsRequest& request) {
   caption->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
   caption->GetTextProperty()->SetFontSize(h / 32);
   caption->SetDisplayPosition(h / 40, h - h / 40 - h / 32);
-  scene->AddActor2D(caption);
+  top->AddActor2D(caption);
   vtkNew<vtkTextActor> note;
   note->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
   note->GetTextProperty()->SetFontSize(h / 50);
   note->SetDisplayPosition(h / 40, h - h / 40 - h / 32 - h / 50 - h / 60);
   note->SetInput(("distance of " + request.name_a + " to " + request.name_b).c_str());
-  scene->AddActor2D(note);
+  top->AddActor2D(note);
+  // What the colours mean, under the names: a reader of a printed page has no HTML note.
+  vtkNew<vtkTextActor> legend;
+  legend->GetTextProperty()->SetColor(0.35, 0.35, 0.35);
+  legend->GetTextProperty()->SetFontSize(h / 50);
+  legend->SetDisplayPosition(h / 40, h - h / 40 - h / 32 - 2 * (h / 50 + h / 60));
+  {
+    char top_mm[32];
+    std::snprintf(top_mm, sizeof top_mm, ("%." + std::to_string(digits) + "f").c_str(),
+                  request.range_hi_mm);
+    legend->SetInput(
+        (std::string(request.range_lo_mm < 0.0 ? "blue inside, red outside; "
+                                               : "blue close, red far; ") +
+         "red from " + top_mm + " mm up (" +
+         std::to_string(static_cast<int>(std::lround(100.0 * request.colour_percentile))) +
+         "th percentile)")
+            .c_str());
+  }
+  top->AddActor2D(legend);
 
   std::vector<std::string> written;
   const Eigen::Vector3d centre = box.center();
@@ -198,8 +224,9 @@ std::vector<std::string> renderViews(const RenderViewsRequest& request) {
     // zoom until its projected height nearly fills the view.
     const double radius = 0.5 * box.diagonal();
     const Eigen::Vector3d across = up.cross(v.direction).cwiseAbs();
-    const double extent = std::max(size.dot(up.cwiseAbs()), size.dot(across) * h / (w * split));
-    if (extent > 0.0) camera->Zoom(std::clamp(0.92 * 2.0 * radius / extent, 1.0, 3.0));
+    const double extent =
+        std::max(size.dot(up.cwiseAbs()), size.dot(across) * h * (1.0 - band) / (w * split));
+    if (extent > 0.0) camera->Zoom(std::clamp(0.88 * 2.0 * radius / extent, 1.0, 3.0));
     scene->ResetCameraClippingRange();
     window->Render();
     vtkNew<vtkWindowToImageFilter> grab;

@@ -8,8 +8,11 @@
 # build). WORK_DIR receives the derived meshes (default: a fresh temp dir);
 # none of them is committed. Real data comes from HEADSCAN_DATA_DIR (default
 # ../shared/data beside the checkout). Runs itself under xvfb-run when there
-# is no display (meshlabserver needs one). Env: REPEAT (timing runs, best
-# kept; default 3), BIG_SAMPLES (the timing run's sample count, default 1000000).
+# is no display (meshlabserver needs one). Env: REPEAT (runs of each tool per
+# pair, alternating MeshLab and ours back to back; the medians are kept;
+# default 3), BIG_SAMPLES (the 1M face-sampling run's count, default 1000000),
+# BIG_VOXEL (voxel of the fine bust for the 1M vertex-sampling run, metres,
+# default 0.00075: about a million vertices; "" skips that pair).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -43,11 +46,18 @@ list=(
   "sphere r100 vs r102|sphere_r100.ply|sphere_r102.ply"
   "sphere r102 vs r100|sphere_r102.ply|sphere_r100.ply"
 )
+big_voxel="${BIG_VOXEL-0.00075}"
 if "$headscan" make-head -q --mm --out bust.ply >/dev/null 2>&1; then
   "$pairs" smooth bust.ply bust_smoothed.ply 10
   list+=("bust smoothed vs bust|bust_smoothed.ply|bust.ply" "bust vs smoothed|bust.ply|bust_smoothed.ply")
+  if [[ -n "$big_voxel" ]]; then
+    # About a million vertices: the 1M-sample run with vertex sampling.
+    [[ -f bust_fine.ply ]] || "$headscan" make-head -q --mm --voxel "$big_voxel" --out bust_fine.ply >/dev/null
+    [[ -f bust_fine_smoothed.ply ]] || "$pairs" smooth bust_fine.ply bust_fine_smoothed.ply 10
+    list+=("fine bust smoothed vs fine bust|bust_fine_smoothed.ply|bust_fine.ply")
+  fi
 else
-  echo "# headscan make-head is not available in this build: the procedural bust pair is skipped" >&2
+  echo "# headscan make-head is not available in this build: the procedural bust pairs are skipped" >&2
 fi
 
 # The MeshLab filter script: SampledMesh = layer 0 (A), TargetMesh = layer 1 (B).
@@ -73,36 +83,57 @@ mlx() {  # vert|face COUNT FILE
 MLX
 }
 
-now() { date +%s.%N; }
 repeat="${REPEAT:-3}"
 big="${BIG_SAMPLES:-1000000}"
 results="$work/results.tsv"
 : >"$results"
 
-run_pair() {  # LABEL A B SAMPLING COUNT REPEAT
-  local label="$1" a="$2" b="$3" sampling="$4" count="$5" reps="$6"
-  local ml="meshlab_${sampling}_${count}.mlx" best_ml=1e9 best_hs=1e9 t0 t1 mlout hsout
+run_pair() {  # LABEL A B SAMPLING COUNT
+  local label="$1" a="$2" b="$3" sampling="$4" count="$5"
+  local ml="meshlab_${sampling}_${count}.mlx" hs_sampling=vertex
+  [[ "$sampling" == face ]] && hs_sampling=face
   mlx "$sampling" "$count" "$ml"
-  for ((i = 0; i < reps; i++)); do
-    t0=$(now); mlout=$(meshlabserver -i "$a" "$b" -s "$ml" 2>&1); t1=$(now)
-    best_ml=$(python3 -c "print(min($best_ml, $t1 - $t0))")
-    local hs_sampling=vertex; [[ "$sampling" == face ]] && hs_sampling=face
-    t0=$(now)
-    hsout=$("$headscan" compare "$a" "$b" --one-way --sampling "$hs_sampling" --samples "$count" --units mm --json -q)
-    t1=$(now)
-    best_hs=$(python3 -c "print(min($best_hs, $t1 - $t0))")
-  done
-  python3 - "$label" "$sampling" "$best_ml" "$best_hs" "$mlout" "$hsout" >>"$results" <<'PY'
-import json, re, sys
-label, sampling, t_ml, t_hs, ml, hs = sys.argv[1:]
+  # Both tools back to back, REPEAT times, so that both see the same load;
+  # wall clock and CPU (user + system, all threads) of each whole command.
+  python3 - "$label" "$sampling" "$repeat" "$results" \
+      meshlabserver -i "$a" "$b" -s "$ml" -- \
+      "$headscan" compare "$a" "$b" --one-way --sampling "$hs_sampling" --samples "$count" \
+      --units mm --json -q <<'PY'
+import json, os, re, statistics, subprocess, sys, time
+label, sampling, reps, results = sys.argv[1:5]
+rest = sys.argv[5:]
+cut = rest.index("--")
+ml_cmd, hs_cmd = rest[:cut], rest[cut + 1:]
+def run(cmd, merge):
+    t0 = time.monotonic()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT if merge else subprocess.PIPE)
+    return p.stdout.decode(errors="replace"), time.monotonic() - t0, p.returncode
+ml_wall, hs_wall, ml_cpu, hs_cpu = [], [], [], []
+for _ in range(int(reps)):
+    for cmd, walls, cpus in ((ml_cmd, ml_wall, ml_cpu), (hs_cmd, hs_wall, hs_cpu)):
+        before = os.times()
+        out, wall, rc = run(cmd, cmd is ml_cmd)
+        after = os.times()
+        if rc != 0:
+            sys.exit(f"{cmd[0]} failed ({rc}):\n{out[-2000:]}")
+        walls.append(wall)
+        cpus.append((after.children_user - before.children_user) + (after.children_system - before.children_system))
+        if cmd is ml_cmd:
+            ml = out
+        else:
+            hs = out
 m = re.search(r"Sampled (\d+) pts.*?min : ([-\d.e+]+)\s+max ([-\d.e+]+)\s+mean : ([-\d.e+]+)\s+RMS : ([-\d.e+]+)", ml, re.S)
 if not m:
     sys.exit("meshlabserver printed no Hausdorff figures:\n" + ml[-2000:])
 n_ml, mn, mx, mean, rms = int(m.group(1)), *map(float, m.groups()[1:])
 d = re.search(r"Values w.r.t. BBox Diag \(([\d.e+]+)\)", ml)
-j = json.loads(hs)["a_to_b"]
-print("\t".join(map(str, [label, sampling, n_ml, mean, rms, mx, j["samples"], j["mean"], j["rms"], j["max"],
-                          float(d.group(1)) if d else 0.0, json.loads(hs)["bbox_diagonal"], t_ml, t_hs])))
+j = json.loads(hs)
+a = j["a_to_b"]
+med = statistics.median
+with open(results, "a") as f:
+    print("\t".join(map(str, [label, sampling, n_ml, mean, rms, mx, a["samples"], a["mean"], a["rms"], a["max"],
+                              float(d.group(1)) if d else 0.0, j["bbox_diagonal"],
+                              med(ml_wall), med(hs_wall), med(ml_cpu), med(hs_cpu)])), file=f)
 PY
 }
 
@@ -110,29 +141,30 @@ for entry in "${list[@]}"; do
   IFS='|' read -r label a b <<<"$entry"
   n=$(python3 -c "import sys; print(open(sys.argv[1],'rb').read(400).split(b'element vertex ')[1].split(b'\n')[0].decode())" "$a")
   echo "# $label: vertex sampling, $n samples" >&2
-  run_pair "$label" "$a" "$b" vert "$n" 1
+  run_pair "$label" "$a" "$b" vert "$n"
 done
-echo "# timing: face sampling, $big samples, best of $repeat" >&2
-run_pair "nefertiti noisy vs nefertiti" nefertiti_noisy.ply nefertiti.ply face "$big" "$repeat"
+echo "# face sampling, $big samples" >&2
+run_pair "nefertiti noisy vs nefertiti" nefertiti_noisy.ply nefertiti.ply face "$big"
 
-python3 - "$results" <<'PY'
+python3 - "$results" "$repeat" <<'PY'
 import sys
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
 def rel(a, b):
     a, b = float(a), float(b)
     return 0.0 if a == b else 100.0 * abs(a - b) / max(abs(a), abs(b))
-print("| pair | sampling | samples (MeshLab / ours) | mean MeshLab / ours (mm) | RMS MeshLab / ours (mm) | max MeshLab / ours (mm) | largest difference | diagonal MeshLab / ours (mm) | time MeshLab / ours (s) | speed-up |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+print("| pair | sampling | samples (MeshLab / ours) | mean MeshLab / ours (mm) | RMS MeshLab / ours (mm) | max MeshLab / ours (mm) | largest difference | diagonal MeshLab / ours (mm) | wall MeshLab / ours (s) | speed-up (wall) | CPU MeshLab / ours (s) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 worst = 0.0
 for r in rows:
-    label, sampling, n_ml, mean_ml, rms_ml, max_ml, n_hs, mean_hs, rms_hs, max_hs, diag_ml, diag_hs, t_ml, t_hs = r
+    label, sampling, n_ml, mean_ml, rms_ml, max_ml, n_hs, mean_hs, rms_hs, max_hs, diag_ml, diag_hs, t_ml, t_hs, c_ml, c_hs = r
     diff = max(rel(mean_ml, mean_hs), rel(rms_ml, rms_hs), rel(max_ml, max_hs))
     if sampling == "vert":
         worst = max(worst, diff)
     f = lambda x: f"{float(x):.6f}"
     print(f"| {label} | {sampling} | {n_ml} / {n_hs} | {f(mean_ml)} / {f(mean_hs)} | {f(rms_ml)} / {f(rms_hs)} | "
           f"{f(max_ml)} / {f(max_hs)} | {diff:.4f}% | {float(diag_ml):.3f} / {float(diag_hs):.3f} | "
-          f"{float(t_ml):.2f} / {float(t_hs):.2f} | {float(t_ml) / float(t_hs):.1f}x |")
+          f"{float(t_ml):.2f} / {float(t_hs):.2f} | {float(t_ml) / float(t_hs):.1f}x | {float(c_ml):.2f} / {float(c_hs):.2f} |")
 print(f"\nlargest difference with vertex sampling: {worst:.4f}% (target: under 1%)")
-print("times: wall clock of the whole command (start, reading both meshes, sampling, distances), best of the runs")
+print(f"times: medians of {sys.argv[2]} runs of each whole command (start, reading both meshes, sampling, distances),")
+print("MeshLab and ours back to back; CPU = user + system of all threads")
 PY

@@ -39,19 +39,26 @@ std::uint64_t edgeKey(int a, int b) {
 struct TriangleIndex::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<Vec3d> vertices;  // double copies: the distance is computed in double
-  std::vector<Vec3i> faces;     // the non-degenerate faces, in BVH primitive order
-  /// Their corners side by side (a, b, c per primitive): the query callback
-  /// reads one primitive's 72 bytes in a row instead of three scattered vertices.
-  std::vector<std::array<Vec3d, 3>> corners;
-  std::vector<int> original_face;    // BVH primitive -> face index of the input mesh
-  std::vector<Vec3d> face_normals;   // unit
+  /// Corners of the non-degenerate faces side by side, in BVH primitive
+  /// order: the query callback reads one primitive's 36 bytes in a row
+  /// instead of three scattered vertices. Float as in the mesh (the distance
+  /// is computed in double from them, exactly).
+  std::vector<std::array<Vec3f, 3>> corners;
+  std::vector<int> original_face;  // BVH primitive -> face index of the input mesh
+  // Only with `sides`:
+  std::vector<Vec3i> faces;          // vertex indices per primitive
   std::vector<Vec3d> vertex_pseudo;  // angle-weighted vertex normals
   std::vector<Vec3d>
       edge_pseudo;  // per primitive, 3 edges (01, 12, 20): sum of adjacent face normals
   std::size_t degenerate = 0;
   bool sides = false;
   bool closed = false;
+
+  Vec3d faceNormal(std::size_t prim) const {
+    const std::array<Vec3f, 3>& t = corners[prim];
+    const Vec3d a = t[0].cast<double>();
+    return (t[1].cast<double>() - a).cross(t[2].cast<double>() - a).normalized();
+  }
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -75,8 +82,9 @@ struct QueryState {
 bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<QueryState*>(args->userPtr);
   const TriangleIndex::Impl& index = *state->index;
-  const std::array<Vec3d, 3>& t = index.corners[args->primID];
-  const detail::TrianglePoint tp = detail::closestOnTriangle(state->p, t[0], t[1], t[2]);
+  const std::array<Vec3f, 3>& t = index.corners[args->primID];
+  const detail::TrianglePoint tp = detail::closestOnTriangle(
+      state->p, t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
   const double d2 = (tp.point - state->p).squaredNorm();
   if (d2 < state->best_d2) {
     state->best_d2 = d2;
@@ -97,28 +105,45 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name, 
   Impl& m = *impl_;
   m.degenerate = validateMesh(mesh, name);
   m.sides = sides;
-  m.vertices.resize(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
-    m.vertices[i] = mesh.vertices[i].cast<double>();
+  auto vertex = [&mesh](int i) {
+    return mesh.vertices[static_cast<std::size_t>(i)].cast<double>();
+  };
 
-  m.faces.reserve(mesh.faces.size() - m.degenerate);
-  m.corners.reserve(mesh.faces.size() - m.degenerate);
-  m.original_face.reserve(mesh.faces.size() - m.degenerate);
-  m.face_normals.reserve(mesh.faces.size() - m.degenerate);
-  for (std::size_t fi = 0; fi < mesh.faces.size(); ++fi) {
-    const Vec3i& f = mesh.faces[fi];
-    const Vec3d cross =
-        (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
-    if (cross.squaredNorm() == 0.0) continue;
-    m.faces.push_back(f);
-    m.corners.push_back({m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]});
-    m.original_face.push_back(static_cast<int>(fi));
-    m.face_normals.push_back(cross.normalized());
-  }
+  // The kept faces' BVH slots: an exclusive prefix count of the non-degenerate
+  // ones, so that the faces are copied in parallel and stay in mesh order.
+  const std::size_t nf = mesh.faces.size();
+  if (nf >= std::numeric_limits<std::uint32_t>::max())
+    throw inputError(name, "more than 4 billion faces");
+  std::vector<std::uint32_t> slot(nf + 1, 0);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, nf, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t fi = r.begin(); fi != r.end(); ++fi) {
+          const Vec3i& f = mesh.faces[fi];
+          const Vec3d a = vertex(f[0]);
+          slot[fi + 1] = (vertex(f[1]) - a).cross(vertex(f[2]) - a).squaredNorm() != 0.0;
+        }
+      });
+  for (std::size_t fi = 0; fi < nf; ++fi)
+    slot[fi + 1] += slot[fi];
+  const std::size_t kept = slot[nf];
+  m.corners.resize(kept);
+  m.original_face.resize(kept);
+  if (sides) m.faces.resize(kept);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, nf, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t fi = r.begin(); fi != r.end(); ++fi) {
+          if (slot[fi + 1] == slot[fi]) continue;
+          const std::size_t p = slot[fi];
+          const Vec3i& f = mesh.faces[fi];
+          m.corners[p] = {mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]};
+          m.original_face[p] = static_cast<int>(fi);
+          if (sides) m.faces[p] = f;
+        }
+      });
   if (sides) {
     // Angle-weighted vertex normals and per-edge sums of the two face normals
     // (Baerentzen and Aanaes); edges matched by sorting, not hashing, for speed.
-    m.vertex_pseudo.assign(m.vertices.size(), Vec3d::Zero());
+    m.vertex_pseudo.assign(mesh.vertices.size(), Vec3d::Zero());
     struct EdgeUse {
       std::uint64_t key;
       std::uint32_t slot;  // 3 * primitive + local edge
@@ -126,27 +151,30 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name, 
         return key < o.key || (key == o.key && slot < o.slot);
       }
     };
+    std::vector<Vec3d> face_normals(kept);
+    for (std::size_t p = 0; p < kept; ++p)
+      face_normals[p] = m.faceNormal(p);
     std::vector<EdgeUse> uses;
-    uses.reserve(m.faces.size() * 3);
-    for (std::size_t p = 0; p < m.faces.size(); ++p) {
+    uses.reserve(kept * 3);
+    for (std::size_t p = 0; p < kept; ++p) {
       const Vec3i& f = m.faces[p];
-      const Vec3d& n = m.face_normals[p];
+      const Vec3d& n = face_normals[p];
       for (int k = 0; k < 3; ++k) {
-        const Vec3d& v = m.vertices[f[k]];
-        const Vec3d e1 = (m.vertices[f[(k + 1) % 3]] - v).normalized();
-        const Vec3d e2 = (m.vertices[f[(k + 2) % 3]] - v).normalized();
+        const Vec3d v = vertex(f[k]);
+        const Vec3d e1 = (vertex(f[(k + 1) % 3]) - v).normalized();
+        const Vec3d e2 = (vertex(f[(k + 2) % 3]) - v).normalized();
         m.vertex_pseudo[f[k]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
         uses.push_back({edgeKey(f[k], f[(k + 1) % 3]), static_cast<std::uint32_t>(3 * p + k)});
       }
     }
     std::sort(uses.begin(), uses.end());
-    m.edge_pseudo.assign(m.faces.size() * 3, Vec3d::Zero());
+    m.edge_pseudo.assign(kept * 3, Vec3d::Zero());
     m.closed = !uses.empty();
     for (std::size_t i = 0; i < uses.size();) {
       std::size_t j = i;
       Vec3d sum = Vec3d::Zero();
       while (j < uses.size() && uses[j].key == uses[i].key)
-        sum += m.face_normals[uses[j++].slot / 3];
+        sum += face_normals[uses[j++].slot / 3];
       if (j - i != 2) m.closed = false;
       for (std::size_t k = i; k < j; ++k)
         m.edge_pseudo[uses[k].slot] = sum;
@@ -164,17 +192,25 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh, const std::string& name, 
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                          mesh.vertices.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    vb[3 * i + 0] = mesh.vertices[i].x();
-    vb[3 * i + 1] = mesh.vertices[i].y();
-    vb[3 * i + 2] = mesh.vertices[i].z();
-  }
   auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.faces.size()));
-  for (std::size_t p = 0; p < m.faces.size(); ++p) {
-    for (int k = 0; k < 3; ++k)
-      ib[3 * p + k] = static_cast<unsigned>(m.faces[p][k]);
-  }
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), kept));
+  if (!vb || !ib)
+    throw std::runtime_error("Embree: cannot allocate the buffers of " + name + " (error " +
+                             std::to_string(static_cast<int>(rtcGetDeviceError(m.device))) + ")");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertices.size(), 16384),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        for (int k = 0; k < 3; ++k)
+                          vb[3 * i + k] = mesh.vertices[i][k];
+                    });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 16384),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t fi = r.begin(); fi != r.end(); ++fi) {
+                        if (slot[fi + 1] == slot[fi]) continue;
+                        for (int k = 0; k < 3; ++k)
+                          ib[3 * slot[fi] + k] = static_cast<unsigned>(mesh.faces[fi][k]);
+                      }
+                    });
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(m.scene, geometry);
   rtcReleaseGeometry(geometry);
@@ -227,7 +263,7 @@ TriangleIndex::Hit TriangleIndex::closest(const Vec3d& p, double max_distance, d
   hit.point = state.best_point;
   hit.distance = std::sqrt(state.best_d2);
   hit.face = m.original_face[prim];
-  hit.normal = m.face_normals[prim];
+  hit.normal = m.faceNormal(prim);
   if (!m.sides) return hit;
   const Vec3i& f = m.faces[prim];
   Vec3d pseudo;
