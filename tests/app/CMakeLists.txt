@@ -20,3 +20,8 @@ headscan_test(test_cli_print
 headscan_test(test_cli_record
   SOURCES cli_record_test.cpp
   DEPS headscan::engine_session nlohmann_json::nlohmann_json)
+if(TARGET headscan-emulated-board)  # --robot on a pty that speaks the board's protocol
+  target_compile_definitions(test_cli_record PRIVATE
+    HEADSCAN_EMULATED_BOARD_EXE="$<TARGET_FILE:headscan-emulated-board>")
+  add_dependencies(test_cli_record headscan-emulated-board)
+endif()

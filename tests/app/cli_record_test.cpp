@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -120,6 +121,103 @@ TEST(CliRecord, KilledMidScanKeepsEveryAcknowledgedFrameAndReconstructs) {
   ASSERT_EQ(rec.exit_code, 0) << rec.err;
   EXPECT_GT(nlohmann::json::parse(rec.out)["triangles"].get<int>(), 1000);
 }
+
+#ifdef HEADSCAN_EMULATED_BOARD_EXE
+/// Waits for a child with a deadline; false when it did not end in time.
+bool waitFor(pid_t pid, int& status, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+TEST(CliRecord, SerialBoardOnAPtyWithInjectedFaultsGivesGapsNotInventedSamples) {
+  // The emulated board (devices/emulated_board) on a pseudo-terminal: the
+  // real serial driver, the real protocol, faults typed on its stdin.
+  int toBoard[2], fromBoard[2];
+  ASSERT_EQ(::pipe(toBoard), 0);
+  ASSERT_EQ(::pipe(fromBoard), 0);
+  const pid_t board = ::fork();
+  ASSERT_GE(board, 0);
+  if (board == 0) {
+    ::dup2(toBoard[0], 0);
+    ::dup2(fromBoard[1], 1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 2);
+    ::close(toBoard[1]);
+    ::close(fromBoard[0]);
+    ::execl(HEADSCAN_EMULATED_BOARD_EXE, HEADSCAN_EMULATED_BOARD_EXE, static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(toBoard[0]);
+  ::close(fromBoard[1]);
+  std::string path;
+  char c = 0;
+  while (::read(fromBoard[0], &c, 1) == 1 && c != '\n')
+    path += c;
+  ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "emulated board printed '" << path << "'";
+  const auto send = [&](const std::string& command) {
+    const std::string line = command + "\n";
+    ASSERT_EQ(::write(toBoard[1], line.data(), line.size()), static_cast<ssize_t>(line.size()));
+  };
+
+  const auto dir = test::scratchDir("cli-record-board");
+  const auto out = dir / "scan";
+  const auto json = dir / "record.json";
+  const pid_t rec = ::fork();
+  ASSERT_GE(rec, 0);
+  if (rec == 0) {
+    const int o = ::open(json.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 0);
+    ::dup2(o, 1);
+    ::dup2(null, 2);
+    const std::string cli = test::cliPath().string();
+    ::execl(cli.c_str(), cli.c_str(), "record", "--camera", "sim", "--robot", path.c_str(),
+            "--seconds", "4", "--out", out.c_str(), "--json", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Faults once frames are being recorded: lost frames, then a stall.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(std::filesystem::exists(out / "frames.csv") && acknowledgedLines(out) >= 2))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  send("drop 30");
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  send("stall 0.6");
+  int status = 0;
+  const bool ended = waitFor(rec, status, 90);
+  if (!ended) ::kill(rec, SIGKILL);
+  send("quit");
+  int boardStatus = 0;
+  if (!waitFor(board, boardStatus, 10)) ::kill(board, SIGKILL);
+  ::close(toBoard[1]);
+  ::close(fromBoard[0]);
+  ASSERT_TRUE(ended) << "headscan record did not end";
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(json);
+
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  const Session s = Session::open(out);
+  EXPECT_TRUE(s.warnings().empty()) << s.warnings().front();
+  EXPECT_EQ(s.frameCount(), j["frames_acknowledged"].get<int>());
+  EXPECT_FALSE(s.imu().empty());
+  EXPECT_FALSE(s.odometry().empty());
+  EXPECT_FALSE(s.manifest().robot.empty());  // the board's geometry from its Hello
+  EXPECT_TRUE(std::isfinite(s.manifest().clock_offset_s));
+  ASSERT_FALSE(s.gaps().empty());
+  int imuGaps = 0;
+  for (const GapRecord& g : s.gaps()) {
+    if (g.stream != "imu") continue;
+    ++imuGaps;
+    for (const ImuSample& x : s.imu())
+      EXPECT_FALSE(x.t > g.t_start && x.t < g.t_end) << "sample at " << x.t << " inside a gap";
+  }
+  EXPECT_GE(imuGaps, 1);
+}
+#endif
 
 TEST(CliDevices, SaysWhatIsAttachedAndThatTheSimulatorIsAvailable) {
   const auto r = test::runCli("devices --json");
