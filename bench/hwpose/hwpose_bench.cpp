@@ -26,6 +26,7 @@ namespace {
 
 struct Figures {
   double ate_mm = 0, max_mm = 0, rot_deg = 0, rel_t_mm = 0, rel_r_deg = 0, nees_t = 0, nees_r = 0;
+  double abs_zt = 0, abs_zr = 0;  // RMS of the absolute error / sigmaAt
 };
 
 bool g_dump = false;
@@ -66,6 +67,12 @@ Figures evaluate(const sim::ScanSimulation& sim, const fusion::HardwarePoseOptio
     f.ate_mm += e * e;
     f.max_mm = std::max(f.max_mm, e);
     const double r = rotationAngleBetween(*p, g);
+    if (const auto sg = hw.sigmaAt(t)) {
+      const Eigen::AngleAxisd ea(g.linear() * p->linear().transpose());
+      f.abs_zt +=
+          (p->translation() - g.translation()).cwiseQuotient(sg->translation_m).squaredNorm() / 3;
+      f.abs_zr += (ea.angle() * ea.axis()).cwiseQuotient(sg->rotation_rad).squaredNorm() / 3;
+    }
     if (g_dump && i % 10 == 0) {
       const Eigen::Matrix3d Rb = g.linear() * sim.mount().linear().transpose();
       const Eigen::Vector3d d = Rb.transpose() * (p->translation() - g.translation());
@@ -99,6 +106,8 @@ Figures evaluate(const sim::ScanSimulation& sim, const fusion::HardwarePoseOptio
   f.ate_mm = 1000 * std::sqrt(f.ate_mm / std::max(1, n));
   f.max_mm *= 1000;
   f.rot_deg = std::sqrt(f.rot_deg / std::max(1, n)) * 180 / M_PI;
+  f.abs_zt = std::sqrt(f.abs_zt / std::max(1, n));
+  f.abs_zr = std::sqrt(f.abs_zr / std::max(1, n));
   f.rel_t_mm = 1000 * std::sqrt(f.rel_t_mm / std::max(1, nr));
   f.rel_r_deg = std::sqrt(f.rel_r_deg / std::max(1, nr)) * 180 / M_PI;
   f.nees_t = std::sqrt(f.nees_t / std::max(1, nr));
@@ -204,8 +213,9 @@ int main(int argc, char** argv) {
       "error of the motion between consecutive frames; z: RMS of that error / the "
       "estimator's sigma (1 = calibrated)\n\n");
   std::printf(
-      "| scene | seed | mode | ATE mm | max mm | rot deg | rel mm | rel deg | z t | z r |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+      "| scene | seed | mode | ATE mm | max mm | rot deg | rel mm | rel deg | z t | z r | abs z t "
+      "| abs z r |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto scene : scenes) {
     for (const auto& mode : modes) {
       fusion::HardwarePoseOptions o;
@@ -223,15 +233,16 @@ int main(int argc, char** argv) {
         const sim::ScanSimulation run(so, subject.mesh, subject.head_height_m, subject.source);
         const Figures f = evaluate(run, o);
         ates.push_back(f.ate_mm);
-        std::printf("| %s | %d | %s | %.2f | %.2f | %.3f | %.3f | %.4f | %.2f | %.2f |\n",
-                    sim::toString(scene).c_str(), s, mode.c_str(), f.ate_mm, f.max_mm, f.rot_deg,
-                    f.rel_t_mm, f.rel_r_deg, f.nees_t, f.nees_r);
+        std::printf(
+            "| %s | %d | %s | %.2f | %.2f | %.3f | %.3f | %.4f | %.2f | %.2f | %.2f | %.2f |\n",
+            sim::toString(scene).c_str(), s, mode.c_str(), f.ate_mm, f.max_mm, f.rot_deg,
+            f.rel_t_mm, f.rel_r_deg, f.nees_t, f.nees_r, f.abs_zt, f.abs_zr);
         std::fflush(stdout);
       }
       double mean = 0;
       for (double a : ates)
         mean += a;
-      std::printf("| %s | mean | %s | %.2f | | | | | | |\n", sim::toString(scene).c_str(),
+      std::printf("| %s | mean | %s | %.2f | | | | | | | | |\n", sim::toString(scene).c_str(),
                   mode.c_str(), mean / ates.size());
     }
   }
