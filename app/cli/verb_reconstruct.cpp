@@ -4,10 +4,13 @@
 // trajectory and surface errors. The work is engine/fusion; this file maps
 // options and prints.
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -22,6 +25,8 @@
 namespace headscan::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 // Forwards progress to the console with the live frame rate in the stage
 // name (refreshed once a second), and the console's cancel flag back.
@@ -50,10 +55,12 @@ class ReconstructVerb : public Verb {
     command.add_option("SESSION", session_, "Session directory (or a TUM RGB-D sequence)")
         ->required();
     command.add_option("--out", out_, "Mesh file to write (.ply, .stl, .obj, .off)")->required();
-    command
-        .add_option("--pose-weights", weights_,
-                    "ICP and hardware weights of the pose blend (the paper: 0.8,0.2)")
-        ->default_val("0.8,0.2");
+    command.add_option("--pose-weights", weights_,
+                       "The paper's loop: blend the ICP and hardware poses with these weights "
+                       "after ICP (the paper: 0.8,0.2), no prior inside ICP. Default: the "
+                       "hardware motion as a prior inside ICP (MAP ICP), no blend");
+    command.add_flag("--no-icp-prior", no_prior_,
+                     "Do not use the hardware motion as a prior inside ICP (the paper's loop)");
     command
         .add_option("--blend", blend_,
                     "absolute (blend the poses, the paper) or relative (blend the motions)")
@@ -63,6 +70,10 @@ class ReconstructVerb : public Verb {
     command.add_option("--voxel", voxel_, "Voxel size, metres (default 0.002)");
     command.add_option("--size", size_, "Side of the cubic volume, metres (default 0.512)");
     command.add_option("--frames", frames_, "Use only the first N frames (default: all)");
+    command.add_option("--poses-out", poses_out_,
+                       "Folder for the estimated poses, tracking and result record (default: "
+                       "the session; beside the mesh as MESH-stem_reconstruct/ when the session "
+                       "is a TUM sequence or not writable)");
   }
 
   int run(Console& console) override {
@@ -86,6 +97,7 @@ class ReconstructVerb : public Verb {
     else
       throw InputError(std::string("--blend"), "must be absolute or relative, not " + blend_);
     o.params.pose.use_hardware = !no_imu_;
+    if (no_prior_) o.params.pose.prior_in_icp = false;
     if (voxel_ > 0) o.voxel_size_m = voxel_;
     if (size_ > 0) o.size_m = size_;
     if (voxel_ < 0 || size_ < 0 || frames_ < 0)
@@ -113,8 +125,22 @@ class ReconstructVerb : public Verb {
                        "the reconstruction is empty: no frame was fused inside the volume");
     writeMesh(out_, r.mesh);
 
-    writeEstimatedPoses(session.directory(), r.poses);
-    writeTrackingRecords(session.directory(), r.tracking);
+    // A TUM sequence has no manifest to record into, and shared data may be
+    // read-only: then the records go beside the mesh, never into the data.
+    fs::path records = poses_out_.empty() ? session.directory() : fs::path(poses_out_);
+    const bool into_session =
+        poses_out_.empty() && !session.isTum() && ::access(session.directory().c_str(), W_OK) == 0;
+    if (poses_out_.empty() && !into_session) {
+      const fs::path mesh(out_);
+      records = mesh.parent_path() / (mesh.stem().string() + "_reconstruct");
+    }
+    if (!into_session) {
+      std::error_code ec;
+      fs::create_directories(records, ec);
+      if (ec) throw InputError(records.string(), "cannot create the folder: " + ec.message());
+    }
+    writeEstimatedPoses(records, r.poses);
+    writeTrackingRecords(records, r.tracking);
 
     nlohmann::json result;
     result["frames"] = r.tracking.size();
@@ -136,21 +162,35 @@ class ReconstructVerb : public Verb {
     if (session.hasGroundTruth()) {
       // Simulated and robot sessions share the ground truth's world frame (the
       // hardware pose starts there); TUM's is aligned as its tools do.
-      const double ate = fusion::absoluteTrajectoryRmse(r.poses, session, session.isTum());
+      // ATE as the TUM tools define it: after the rigid alignment of the
+      // trajectories (the world of a reconstruction is fixed by its first
+      // pose); unaligned too where the session shares the ground truth's world.
+      const double ate = fusion::absoluteTrajectoryRmse(r.poses, session, true);
       if (std::isfinite(ate)) result["ate_rmse_m"] = ate;
+      const double ate_world = fusion::absoluteTrajectoryRmse(r.poses, session, false);
+      if (!session.isTum() && std::isfinite(ate_world)) result["ate_unaligned_rmse_m"] = ate_world;
     }
     if (std::filesystem::is_regular_file(session.groundTruthSubjectMesh()) &&
         std::filesystem::is_regular_file(session.groundTruthVisibleMesh())) {
       const TriangleMesh subject = readMesh(session.groundTruthSubjectMesh());
       const TriangleMesh visible = readMesh(session.groundTruthVisibleMesh());
       const fusion::SurfaceAccuracy acc =
-          fusion::surfaceAccuracy(r.mesh, subject, visible, fusion::volumeBox(r.params.volume));
+          fusion::surfaceAccuracy(r.mesh, subject, visible, fusion::volumeBox(r.params.volume),
+                                  0.02, fusion::trajectoryAlignment(r.poses, session));
       result["accuracy_mm"] = {
           {"mean", acc.mean_m * 1000}, {"rms", acc.rms_m * 1000}, {"max", acc.max_m * 1000}};
     }
     nlohmann::json record = result;
     record["params"] = r.params.toJson();
-    writeStageRecord(session.directory(), "reconstruct", record);
+    result["records"] = (records / "estimated").string();
+    if (into_session) {
+      writeStageRecord(session.directory(), "reconstruct", record);
+    } else {
+      const fs::path file = records / "reconstruct.json";
+      std::ofstream f(file);
+      f << record.dump(2) << "\n";
+      if (!f) throw InputError(file.string(), "cannot write the result record");
+    }
 
     console.result(result);
     if (!console.json()) {
@@ -162,6 +202,8 @@ class ReconstructVerb : public Verb {
                    fixed(r.median_stage_ms.integrate_ms, 1) + ", raycast " +
                    fixed(r.median_stage_ms.raycast_ms, 1) + "), " +
                    fixed(r.median_stage_ms.cpu_ms, 1) + " ms of processor time");
+      console.text("estimated poses and tracking: " + (records / "estimated").string() +
+                   (into_session ? "" : " (the session is not written to)"));
       console.text("tracking lost: " + std::to_string(r.lost_frames) +
                    " frames, rejected: " + std::to_string(r.rejected_frames));
       if (result.contains("ate_rmse_m"))
@@ -178,6 +220,7 @@ class ReconstructVerb : public Verb {
 
  private:
   void parseWeights(fusion::FusionParams& p) const {
+    if (weights_.empty()) return;
     std::istringstream in(weights_);
     double a = -1, b = -1;
     char comma = 0;
@@ -188,11 +231,14 @@ class ReconstructVerb : public Verb {
                        "expected two non-negative weights like 0.8,0.2, got '" + weights_ + "'");
     p.pose.icp_weight = a;
     p.pose.hardware_weight = b;
+    p.pose.prior_in_icp = false;
   }
 
   std::string session_;
   std::string out_;
-  std::string weights_ = "0.8,0.2";
+  std::string weights_;
+  std::string poses_out_;
+  bool no_prior_ = false;
   std::string blend_ = "absolute";
   bool no_imu_ = false;
   double voxel_ = 0;

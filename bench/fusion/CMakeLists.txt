@@ -6,7 +6,8 @@ if(TARGET headscan::engine_fusion AND TARGET headscan_devices_sim)
   target_include_directories(bench_fusion SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_compile_definitions(bench_fusion PRIVATE
     HEADSCAN_BENCH_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-    HEADSCAN_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    HEADSCAN_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    HEADSCAN_DATA_DIR="${HEADSCAN_DATA_DIR}")
   headscan_set_warnings(bench_fusion)
   # GCC 12 at -O3 warns falsely on std::string concatenation (GCC bug 105329).
   target_compile_options(bench_fusion PRIVATE -Wno-restrict)

@@ -26,6 +26,35 @@ int depthToMetres(const DepthImage& raw, DepthMap& out) {
   return valid;
 }
 
+void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out) {
+  out.resize(in.width, in.height);
+  const int W = in.width, H = in.height;
+  if (!(jump_per_m > 0)) {
+    std::copy(in.data.begin(), in.data.end(), out.data.begin());
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      const float* r = in.row(v);
+      const float* up = v > 0 ? in.row(v - 1) : nullptr;
+      const float* dn = v + 1 < H ? in.row(v + 1) : nullptr;
+      float* o = out.row(v);
+      for (int u = 0; u < W; ++u) {
+        const float d = r[u];
+        o[u] = d;
+        if (!(d > 0)) continue;
+        const float lim = jump_per_m * d;
+        // A missing neighbour is no edge: holes come from grazing angles and
+        // range limits, and the surface next to them is fine.
+        const auto jumps = [&](float n) { return n > 0 && std::fabs(n - d) > lim; };
+        if ((u > 0 && jumps(r[u - 1])) || (u + 1 < W && jumps(r[u + 1])) || (up && jumps(up[u])) ||
+            (dn && jumps(dn[u])))
+          o[u] = 0.0f;
+      }
+    }
+  });
+}
+
 void bilateralFilter(const DepthMap& in, const FilterParams& params, DepthMap& out) {
   out.resize(in.width, in.height);
   const int r = params.radius_px;

@@ -13,6 +13,14 @@ namespace headscan::fusion {
 /// image's intrinsics become 0 (no measurement). Returns the number of valid pixels.
 int depthToMetres(const DepthImage& raw, DepthMap& out);
 
+/// Drops the pixels on either side of a depth discontinuity: a pixel whose
+/// 4-neighbour differs by more than `jump_per_m` x its depth. Time-of-flight
+/// cameras mix foreground and background at such edges (flying pixels:
+/// Fankhauser et al. 2015, Corti et al. 2016), and the foreground's rim is
+/// seen at grazing incidence, the noisiest measurement; both would be fused
+/// as surface. `out` may not alias `in`. jump_per_m <= 0 copies.
+void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out);
+
 /// Edge-preserving bilateral filter (Tomasi & Manduchi 1998). Missing pixels
 /// stay missing and do not contribute; neighbours farther than 3 sigma_depth
 /// in depth are ignored, so depth edges are not smeared.

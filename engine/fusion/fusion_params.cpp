@@ -27,20 +27,26 @@ nlohmann::json FusionParams::toJson() const {
                  {"max_weight", volume.max_weight}};
   j["filter"] = {{"radius_px", filter.radius_px},
                  {"sigma_space_px", filter.sigma_space_px},
-                 {"sigma_depth_m", filter.sigma_depth_m}};
+                 {"sigma_depth_m", filter.sigma_depth_m},
+                 {"edge_jump_per_m", filter.edge_jump_per_m}};
   j["icp"] = {{"levels", icp.levels},
               {"iterations", {icp.iterations[0], icp.iterations[1], icp.iterations[2]}},
               {"max_distance_m", icp.max_distance_m},
               {"max_normal_angle_deg", icp.max_normal_angle_deg},
               {"convergence_translation_m", icp.convergence_translation_m},
               {"convergence_rotation_rad", icp.convergence_rotation_rad},
-              {"finest_stride", icp.finest_stride}};
+              {"finest_stride", icp.finest_stride},
+              {"huber_delta_m", icp.huber_delta_m},
+              {"point_sigma_m", icp.point_sigma_m}};
   j["loss"] = {{"min_inlier_ratio", loss.min_inlier_ratio},
                {"max_rms_residual_m", loss.max_rms_residual_m},
                {"max_translation_jump_m", loss.max_translation_jump_m},
                {"max_rotation_jump_deg", loss.max_rotation_jump_deg},
                {"min_valid_fraction", loss.min_valid_fraction}};
   j["pose"] = {{"use_hardware", pose.use_hardware},
+               {"prior_in_icp", pose.prior_in_icp},
+               {"prior_sigma_rotation_deg", pose.prior_sigma_rotation_deg},
+               {"prior_sigma_translation_m", pose.prior_sigma_translation_m},
                {"icp_weight", pose.icp_weight},
                {"hardware_weight", pose.hardware_weight},
                {"mode", toString(pose.mode)}};
@@ -90,6 +96,7 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(f, "radius_px", p.filter.radius_px, source, "filter");
     readField(f, "sigma_space_px", p.filter.sigma_space_px, source, "filter");
     readField(f, "sigma_depth_m", p.filter.sigma_depth_m, source, "filter");
+    readField(f, "edge_jump_per_m", p.filter.edge_jump_per_m, source, "filter");
   }
   if (j.contains("icp")) {
     const auto& c = j["icp"];
@@ -107,6 +114,8 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(c, "convergence_translation_m", p.icp.convergence_translation_m, source, "icp");
     readField(c, "convergence_rotation_rad", p.icp.convergence_rotation_rad, source, "icp");
     readField(c, "finest_stride", p.icp.finest_stride, source, "icp");
+    readField(c, "huber_delta_m", p.icp.huber_delta_m, source, "icp");
+    readField(c, "point_sigma_m", p.icp.point_sigma_m, source, "icp");
   }
   if (j.contains("loss")) {
     const auto& l = j["loss"];
@@ -119,6 +128,9 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
   if (j.contains("pose")) {
     const auto& q = j["pose"];
     readField(q, "use_hardware", p.pose.use_hardware, source, "pose");
+    readField(q, "prior_in_icp", p.pose.prior_in_icp, source, "pose");
+    readField(q, "prior_sigma_rotation_deg", p.pose.prior_sigma_rotation_deg, source, "pose");
+    readField(q, "prior_sigma_translation_m", p.pose.prior_sigma_translation_m, source, "pose");
     readField(q, "icp_weight", p.pose.icp_weight, source, "pose");
     readField(q, "hardware_weight", p.pose.hardware_weight, source, "pose");
     std::string mode = toString(p.pose.mode);
@@ -152,6 +164,8 @@ std::string FusionParams::validate() const {
     why << "filter.radius_px " << filter.radius_px << " must be in [0, 8]";
   else if (!finitePositive(filter.sigma_space_px) || !finitePositive(filter.sigma_depth_m))
     why << "filter sigmas must be finite and positive";
+  else if (!(filter.edge_jump_per_m >= 0) || !std::isfinite(filter.edge_jump_per_m))
+    why << "filter.edge_jump_per_m must be finite and >= 0";
   else if (icp.levels < 1 || icp.levels > 3)
     why << "icp.levels " << icp.levels << " must be 1, 2 or 3";
   else if (icp.iterations[0] < 0 || icp.iterations[1] < 0 || icp.iterations[2] < 0 ||
@@ -162,6 +176,12 @@ std::string FusionParams::validate() const {
     why << "icp.max_distance_m must be positive and icp.max_normal_angle_deg in (0, 90)";
   else if (icp.finest_stride < 1 || icp.finest_stride > 8)
     why << "icp.finest_stride " << icp.finest_stride << " must be in [1, 8]";
+  else if (!(icp.huber_delta_m >= 0) || !std::isfinite(icp.huber_delta_m) ||
+           !finitePositive(icp.point_sigma_m))
+    why << "icp.huber_delta_m must be >= 0 and icp.point_sigma_m positive";
+  else if (!finitePositive(pose.prior_sigma_rotation_deg) ||
+           !finitePositive(pose.prior_sigma_translation_m))
+    why << "pose.prior_sigma_rotation_deg and pose.prior_sigma_translation_m must be positive";
   else if (!(loss.min_inlier_ratio >= 0 && loss.min_inlier_ratio <= 1) ||
            !(loss.min_valid_fraction >= 0 && loss.min_valid_fraction <= 1))
     why << "loss ratios must be in [0, 1]";

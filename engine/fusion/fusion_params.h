@@ -31,6 +31,10 @@ struct FilterParams {
   int radius_px = 2;            // window (2r+1)^2
   double sigma_space_px = 2.0;  // spatial Gaussian
   double sigma_depth_m = 0.02;  // range Gaussian; larger steps are edges and kept apart
+  /// Pixels next to a depth step larger than this fraction of their depth
+  /// (0.02: 2 cm at 1 m) are dropped before filtering and integration
+  /// (flying pixels; removeDepthEdges). 0 keeps them.
+  double edge_jump_per_m = 0.02;
 };
 
 /// Projective point-to-plane ICP, frame to model (Newcombe et al. 2011, sec. 3.5).
@@ -45,6 +49,14 @@ struct IcpParams {
   double convergence_rotation_rad = 1e-5;
   /// Pixel stride of the input points used at the finest level (1 = all).
   int finest_stride = 2;
+  /// Huber threshold on the point-to-plane residual (metres): larger
+  /// residuals (edges, flying pixels, the model's unfinished rim) get the
+  /// weight delta / |r| instead of 1 (Huber 1964; IRLS). 0 = plain least squares.
+  double huber_delta_m = 0.003;
+  /// The data term's residual sigma (metres, about the Kinect v2's axial
+  /// noise at 1 m): scales the point-to-plane term against the prior's
+  /// information in MAP ICP.
+  double point_sigma_m = 0.0015;
 };
 
 /// When is a frame's tracking considered lost.
@@ -69,8 +81,22 @@ enum class BlendMode {
 /// How the hardware (IMU and odometry) pose is used.
 struct PoseFusionParams {
   bool use_hardware = true;
-  double icp_weight = 0.8;  // the paper: 0.8 ICP, 0.2 hardware
-  double hardware_weight = 0.2;
+  /// MAP ICP: the hardware motion since the last frame, applied to the last
+  /// pose, enters ICP's normal equations as a Gaussian prior on the 6-dof
+  /// update (information = 1 / sigma^2 per axis, rotation about the camera
+  /// centre). The data fix what the surface constrains; the prior fixes the
+  /// directions the surface leaves free (sliding round a near-round head),
+  /// and the hardware's absolute bias (tilt, slip) never enters.
+  bool prior_in_icp = true;
+  /// Per frame, looser than the simulated hardware's motion errors (gyro
+  /// 0.044 degrees, odometry 0.54 mm median a frame, docs/fusion.md) so that
+  /// filter transients and slip do not pull ICP off the surface.
+  double prior_sigma_rotation_deg = 0.3;
+  double prior_sigma_translation_m = 0.003;
+  /// The blend after ICP (the paper's 0.8 ICP / 0.2 hardware; a mode, not the
+  /// default: blending the absolute hardware pose pulls the model off its surface).
+  double icp_weight = 1.0;
+  double hardware_weight = 0.0;
   BlendMode mode = BlendMode::Absolute;
 };
 

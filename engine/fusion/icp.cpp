@@ -4,6 +4,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace headscan::fusion {
@@ -29,7 +30,7 @@ struct Normals {
 };
 
 Normals accumulate(const PointMap& V, const PointMap& N, int stride, const ModelView& model,
-                   const Pose& T, float max_dist, float min_cos) {
+                   const Pose& T, float max_dist, float min_cos, float huber_delta) {
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   const Pose Tm_inv = model.pose.inverse();
@@ -70,12 +71,16 @@ Normals accumulate(const PointMap& V, const PointMap& N, int stride, const Model
             if ((R * nc).dot(nq) < min_cos) continue;
             const float res = nq.dot(d);
             const Eigen::Vector3f c = p.cross(nq);
+            // IRLS weight of the Huber loss: quadratic inside delta, linear outside.
+            const float ar = std::fabs(res);
+            const float w = huber_delta > 0 && ar > huber_delta ? huber_delta / ar : 1.0f;
             const float J[6] = {c.x(), c.y(), c.z(), nq.x(), nq.y(), nq.z()};
             int k = 0;
             for (int i = 0; i < 6; ++i) {
+              const float wJ = w * J[i];
               for (int j = i; j < 6; ++j)
-                a[k++] += J[i] * J[j];
-              b[i] -= J[i] * res;
+                a[k++] += wJ * J[j];
+              b[i] -= wJ * res;
             }
             e += res * res;
             ++cnt;
@@ -96,10 +101,37 @@ Normals accumulate(const PointMap& V, const PointMap& N, int stride, const Model
       });
 }
 
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+// The prior as a quadratic in the update x = [w, t] (T <- [R(w), t] T):
+// information Lambda and the update e that would reach the prior exactly.
+// The prior's sigmas are for a rotation about the camera centre c and for
+// the centre's displacement, which is t + w x c = t - [c]x w: so
+// Lambda = M^T diag(1/sr^2, 1/st^2) M with M = [[I, 0], [-[c]x, I]].
+void priorTerm(const IcpPrior& prior, const Pose& T, Mat6& info, Vec6& e) {
+  const Eigen::Matrix3d Rd = prior.pose.linear() * T.linear().transpose();
+  const Eigen::AngleAxisd aa(Rd);
+  e.head<3>() = aa.axis() * aa.angle();
+  e.tail<3>() = prior.pose.translation() - Rd * T.translation();
+  Mat6 M = Mat6::Identity();
+  M.block<3, 3>(3, 0) = -skew(T.translation());
+  Vec6 d;
+  d.head<3>().setConstant(1.0 / (prior.sigma_rotation_rad * prior.sigma_rotation_rad));
+  d.tail<3>().setConstant(1.0 / (prior.sigma_translation_m * prior.sigma_translation_m));
+  info = M.transpose() * d.asDiagonal() * M;
+}
+
 }  // namespace
 
 IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, const Pose& initial,
-                            const IcpParams& params) {
+                            const IcpParams& params, const IcpPrior* prior) {
   IcpResult result;
   result.pose = initial;
   Pose T = initial;
@@ -111,8 +143,8 @@ IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, c
     // Coarser levels see coarser points: allow proportionally larger gaps.
     const float max_dist = static_cast<float>(params.max_distance_m);
     for (int it = 0; it < params.iterations[l]; ++it) {
-      const Normals s =
-          accumulate(frame.vertices[l], frame.normals[l], stride, model, T, max_dist, min_cos);
+      const Normals s = accumulate(frame.vertices[l], frame.normals[l], stride, model, T, max_dist,
+                                   min_cos, static_cast<float>(params.huber_delta_m));
       ++result.iterations;
       if (l == 0) {
         result.inliers = s.count;
@@ -127,21 +159,29 @@ IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, c
         }
         break;
       }
-      Eigen::Matrix<double, 6, 6> A;
-      Eigen::Matrix<double, 6, 1> b;
+      Mat6 A;
+      Vec6 b;
       int k = 0;
+      const double inv_var = 1.0 / (params.point_sigma_m * params.point_sigma_m);
       for (int i = 0; i < 6; ++i) {
         for (int j = i; j < 6; ++j)
-          A(i, j) = A(j, i) = s.ata[k++];
-        b[i] = s.atb[i];
+          A(i, j) = A(j, i) = s.ata[k++] * inv_var;
+        b[i] = s.atb[i] * inv_var;
       }
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
+      if (prior) {
+        Mat6 info;
+        Vec6 e;
+        priorTerm(*prior, T, info, e);
+        A += info;
+        b += info * e;
+      }
+      const Eigen::LDLT<Mat6> ldlt(A);
       if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) break;
       // A rank-deficient system (a plane alone: sliding is free) has a tiny
       // pivot; its solution is meaningless along that direction.
       const auto D = ldlt.vectorD();
       if (D.minCoeff() <= 1e-9 * D.maxCoeff()) break;
-      const Eigen::Matrix<double, 6, 1> x = ldlt.solve(b);
+      const Vec6 x = ldlt.solve(b);
       if (!x.allFinite()) break;
       const Eigen::Vector3d w = x.head<3>();
       Pose dT = Pose::Identity();

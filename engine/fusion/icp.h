@@ -35,9 +35,24 @@ struct ModelView {
   Pose pose = Pose::Identity();
 };
 
+/// A Gaussian prior on the frame's pose for MAP ICP: `pose` (T_world_camera)
+/// with per-axis standard deviations of the rotation about the camera
+/// centre (radians, world axes) and of the camera centre's position (metres).
+struct IcpPrior {
+  Pose pose = Pose::Identity();
+  double sigma_rotation_rad = 0.005;
+  double sigma_translation_m = 0.003;
+};
+
 /// Aligns `frame` (camera-frame pyramid) to `model`, starting from `initial`
-/// (T_world_camera). Pure function of its inputs; parallel inside.
+/// (T_world_camera). With a `prior`, minimises the MAP cost
+///   sum_i rho(n_i . (T p_i - q_i)) / sigma_point^2 + |log(T_prior T^-1)|^2_Lambda
+/// (Gauss-Newton on the left-multiplied update; rho = Huber with
+/// params.huber_delta_m, Lambda the prior's information): the surface fixes
+/// what it constrains, the prior what it leaves free, so a degenerate
+/// system (a plane, a near-round head) is still solved. Pure function of its
+/// inputs; parallel inside.
 IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, const Pose& initial,
-                            const IcpParams& params);
+                            const IcpParams& params, const IcpPrior* prior = nullptr);
 
 }  // namespace headscan::fusion

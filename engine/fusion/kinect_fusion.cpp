@@ -68,6 +68,7 @@ KinectFusion::KinectFusion(const FusionParams& params, const CameraIntrinsics& i
   if (!bad.empty()) throw InputError(std::string("camera intrinsics"), bad);
   camera_ = PinholeF::from(intrinsics);
   raw_.resize(intrinsics.width, intrinsics.height);
+  unfiltered_.resize(intrinsics.width, intrinsics.height);
   model_vertices_.resize(intrinsics.width, intrinsics.height);
   model_normals_.resize(intrinsics.width, intrinsics.height);
 }
@@ -110,7 +111,8 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
 
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
-  depthToMetres(depth, raw_);
+  depthToMetres(depth, unfiltered_);
+  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_);
   bilateralFilter(raw_, params_.filter, pyramid_.depth[0]);
   pyramid_.build(intrinsics_, params_.icp.levels, static_cast<float>(params_.filter.sigma_depth_m));
   out.timings.filter_ms = msSince(t0);
@@ -127,7 +129,13 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
     IcpResult icp;
     if (have_model_) {
       const ModelView model{&model_vertices_, &model_normals_, camera_, model_pose_};
-      icp = alignFrameToModel(pyramid_, model, prior, params_.icp);
+      IcpPrior map_prior;
+      map_prior.pose = prior;
+      map_prior.sigma_rotation_rad = params_.pose.prior_sigma_rotation_deg * M_PI / 180.0;
+      map_prior.sigma_translation_m = params_.pose.prior_sigma_translation_m;
+      const bool use_prior = hw && prev_hw_ && params_.pose.prior_in_icp;
+      icp =
+          alignFrameToModel(pyramid_, model, prior, params_.icp, use_prior ? &map_prior : nullptr);
     }
     out.timings.icp_ms = msSince(t0);
     out.record.icp_residual_m = icp.rms_residual_m;
@@ -161,7 +169,7 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
       lost_ = true;
     } else {
       pose = orthonormalized(icp.pose);
-      if (hw) {
+      if (hw && params_.pose.hardware_weight > 0) {
         const double wi = params_.pose.icp_weight, wh = params_.pose.hardware_weight;
         if (params_.pose.mode == BlendMode::Absolute) {
           pose = blendPoses(pose, wi, *hw, wh);
@@ -196,6 +204,37 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
   initialised_ = true;
   out.pose = pose;
   out.integrated = integrate;
+  return out;
+}
+
+FrameResult KinectFusion::fuseFrameAtPose(const DepthImage& depth, const Pose& T_world_camera,
+                                          int frame_index) {
+  FrameResult out;
+  out.record.frame = frame_index;
+  out.pose = T_world_camera;
+  const std::string reject =
+      frameRejectionReason(depth, intrinsics_, params_.loss.min_valid_fraction);
+  if (!reject.empty()) {
+    out.record.state = TrackingState::Rejected;
+    out.record.reason = reject;
+    return out;
+  }
+  const double cpu0 = processCpuMs();
+  auto t0 = Clock::now();
+  depthToMetres(depth, unfiltered_);
+  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_);
+  out.timings.filter_ms = msSince(t0);
+  t0 = Clock::now();
+  volume_.integrate(raw_, camera_, T_world_camera);
+  out.timings.integrate_ms = msSince(t0);
+  out.timings.cpu_ms = processCpuMs() - cpu0;
+  out.record.state = TrackingState::Good;
+  out.record.inlier_ratio = 1.0;
+  out.integrated = true;
+  prev_pose_ = initialised_ ? pose_ : T_world_camera;
+  pose_ = model_pose_ = T_world_camera;
+  initialised_ = true;
+  ++tracked_frames_;
   return out;
 }
 

@@ -65,6 +65,12 @@ class KinectFusion {
   FrameResult processFrame(const DepthImage& depth, const std::optional<Pose>& hardware_pose,
                            int frame_index);
 
+  /// Fuses one frame at a pose given from outside (no tracking): with the
+  /// ground-truth poses this measures the floor that the volume, the sensor
+  /// noise and the meshing set, apart from tracking. Garbage frames are
+  /// rejected as in processFrame.
+  FrameResult fuseFrameAtPose(const DepthImage& depth, const Pose& T_world_camera, int frame_index);
+
   const FusionParams& params() const { return params_; }
   const TsdfVolume& volume() const { return volume_; }
   /// The model as last raycast (world frame), and the pose it was cast from.
@@ -81,7 +87,8 @@ class KinectFusion {
   CameraIntrinsics intrinsics_;
   PinholeF camera_;
   TsdfVolume volume_;
-  DepthMap raw_;
+  DepthMap unfiltered_;  // metres, as measured
+  DepthMap raw_;         // metres, depth edges dropped: what is integrated
   DepthPyramid pyramid_;
   PointMap model_vertices_;
   PointMap model_normals_;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/compare/distance.h"
+#include "engine/compare/sampling.h"
 #include "engine/core/error.h"
 #include "engine/fusion/hardware_pose.h"
 
@@ -97,6 +98,8 @@ ReconstructionResult reconstructSession(
   if (const std::string why = params.validate(); !why.empty())
     throw InputError(std::string("reconstruction parameters"), why);
   if (session.frameCount() == 0) throw InputError(session.directory(), "the session has no frames");
+  if (options.ground_truth_poses && !session.hasGroundTruth())
+    throw InputError(session.directory(), "ground-truth poses asked for, the session has none");
 
   const SessionManifest& m = session.manifest();
   HardwarePoseOptions hw_opts;
@@ -136,7 +139,18 @@ ReconstructionResult reconstructSession(
       r.record.reason = e.what();
       r.pose = kf.initialised() ? kf.modelPose() : first;
     }
-    if (readable) r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index);
+    if (readable && options.ground_truth_poses) {
+      if (auto gt = session.groundTruthPose(rec.index)) {
+        r = kf.fuseFrameAtPose(depth, *gt, rec.index);
+      } else {
+        r.record.frame = rec.index;
+        r.record.state = TrackingState::Rejected;
+        r.record.reason = "no ground-truth pose";
+        r.pose = first;
+      }
+    } else if (readable) {
+      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index);
+    }
     out.tracking.push_back(r.record);
     out.poses[rec.index] = r.pose;
     if (r.record.state == TrackingState::Lost) ++out.lost_frames;
@@ -164,8 +178,11 @@ ReconstructionResult reconstructSession(
   return out;
 }
 
-double absoluteTrajectoryRmse(const std::map<int, Pose>& estimated, const Session& session,
-                              bool align) {
+namespace {
+
+// Camera positions of the frames that have both an estimate and ground truth.
+void pairedPositions(const std::map<int, Pose>& estimated, const Session& session,
+                     Eigen::Matrix3Xd& A, Eigen::Matrix3Xd& B) {
   std::vector<Eigen::Vector3d> a, b;
   for (const auto& [index, pose] : estimated) {
     auto it = session.groundTruthPoses().find(index);
@@ -173,20 +190,38 @@ double absoluteTrajectoryRmse(const std::map<int, Pose>& estimated, const Sessio
     a.push_back(pose.translation());
     b.push_back(it->second.translation());
   }
-  if (a.size() < 3) return std::numeric_limits<double>::quiet_NaN();
-  Eigen::Matrix3Xd A(3, a.size()), B(3, b.size());
+  A.resize(3, static_cast<Eigen::Index>(a.size()));
+  B.resize(3, static_cast<Eigen::Index>(b.size()));
   for (std::size_t i = 0; i < a.size(); ++i) {
     A.col(static_cast<Eigen::Index>(i)) = a[i];
     B.col(static_cast<Eigen::Index>(i)) = b[i];
   }
+}
+
+}  // namespace
+
+Pose trajectoryAlignment(const std::map<int, Pose>& estimated, const Session& session) {
+  Eigen::Matrix3Xd A, B;
+  pairedPositions(estimated, session, A, B);
+  Pose T = Pose::Identity();
+  if (A.cols() < 3) return T;
+  T.matrix() = Eigen::umeyama(A, B, false);
+  return T;
+}
+
+double absoluteTrajectoryRmse(const std::map<int, Pose>& estimated, const Session& session,
+                              bool align) {
+  Eigen::Matrix3Xd A, B;
+  pairedPositions(estimated, session, A, B);
+  if (A.cols() < 3) return std::numeric_limits<double>::quiet_NaN();
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   if (align) T = Eigen::umeyama(A, B, false);
   double se = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Eigen::Vector3d p = T.block<3, 3>(0, 0) * a[i] + T.block<3, 1>(0, 3);
-    se += (p - b[i]).squaredNorm();
+  for (Eigen::Index i = 0; i < A.cols(); ++i) {
+    const Eigen::Vector3d p = T.block<3, 3>(0, 0) * A.col(i) + T.block<3, 1>(0, 3);
+    se += (p - B.col(i)).squaredNorm();
   }
-  return std::sqrt(se / a.size());
+  return std::sqrt(se / static_cast<double>(A.cols()));
 }
 
 namespace {
@@ -216,26 +251,47 @@ bool inside(const AxisBox& b, const Vec3f& p) {
   return (q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all();
 }
 
+TriangleMesh transformed(const TriangleMesh& m, const Pose& T) {
+  TriangleMesh out = m;
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  for (Vec3f& v : out.vertices)
+    v = R * v + t;
+  for (Vec3f& n : out.normals)
+    n = R * n;
+  return out;
+}
+
 }  // namespace
 
-SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject,
-                                const TriangleMesh& visible, const AxisBox& region, double near_m) {
+SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject_in,
+                                const TriangleMesh& visible_in, const AxisBox& region,
+                                double near_m, const Pose& T_truth_reconstruction) {
   if (reconstruction.empty()) throw InputError(std::string("reconstruction"), "the mesh is empty");
-  const compare::TriangleIndex subject_index(subject, "groundtruth/subject.ply");
-  std::vector<char> keep(reconstruction.vertices.size(), 0);
-  for (std::size_t i = 0; i < keep.size(); ++i)
-    keep[i] = inside(region, reconstruction.vertices[i]) &&
-              subject_index.closest(reconstruction.vertices[i].cast<double>(), near_m).face >= 0;
-  const TriangleMesh near = cutMesh(reconstruction, keep);
-  // The seen surface, where the volume could hold it (1 cm inside its faces,
-  // so the volume's own border does not count as an error).
+  // Distances do not change under a rigid motion: move the ground truth into
+  // the reconstruction's frame, where the volume's box is axis-aligned.
+  const bool move = !T_truth_reconstruction.isApprox(Pose::Identity());
+  const Pose T_rec_truth = T_truth_reconstruction.inverse();
+  const TriangleMesh subject = move ? transformed(subject_in, T_rec_truth) : TriangleMesh{};
+  const TriangleMesh visible = move ? transformed(visible_in, T_rec_truth) : TriangleMesh{};
+  const TriangleMesh& S = move ? subject : subject_in;
+  const TriangleMesh& V = move ? visible : visible_in;
+  // Both sides where the volume could hold a surface: 1 cm inside its faces,
+  // so that the volume's own border (where the TSDF is cut) and seen
+  // surface that lies outside it count on neither side.
   AxisBox inner = region;
   inner.min += Eigen::Vector3d::Constant(0.01);
   inner.max -= Eigen::Vector3d::Constant(0.01);
-  std::vector<char> keep_v(visible.vertices.size(), 0);
+  const compare::TriangleIndex subject_index(S, "groundtruth/subject.ply");
+  std::vector<char> keep(reconstruction.vertices.size(), 0);
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    keep[i] = inside(inner, reconstruction.vertices[i]) &&
+              subject_index.closest(reconstruction.vertices[i].cast<double>(), near_m).face >= 0;
+  const TriangleMesh near = cutMesh(reconstruction, keep);
+  std::vector<char> keep_v(V.vertices.size(), 0);
   for (std::size_t i = 0; i < keep_v.size(); ++i)
-    keep_v[i] = inside(inner, visible.vertices[i]);
-  const TriangleMesh seen = cutMesh(visible, keep_v);
+    keep_v[i] = inside(inner, V.vertices[i]);
+  const TriangleMesh seen = cutMesh(V, keep_v);
   if (near.empty())
     throw InputError(std::string("reconstruction"), "nothing of it lies near the subject");
   if (seen.empty())
@@ -254,6 +310,22 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
   acc.rms_m =
       std::sqrt((ab.rms * ab.rms * ab.samples + ba.rms * ba.rms * ba.samples) / acc.samples);
   acc.max_m = c.hausdorff;
+  acc.max_reconstruction_to_truth_m = ab.max;
+  acc.max_truth_to_reconstruction_m = ba.max;
+  acc.mean_reconstruction_to_truth_m = ab.mean;
+  acc.mean_truth_to_reconstruction_m = ba.mean;
+  // The samples again (same parameters and seed as the comparison) to say
+  // where the worst one lies.
+  const bool worst_ab = ab.max >= ba.max;
+  const compare::SurfaceSamples samples =
+      compare::sampleSurface(worst_ab ? near : seen, dp.sampling);
+  const std::vector<float>& d = worst_ab ? c.a_to_b.distances : c.b_to_a.distances;
+  float best = -1;
+  for (std::size_t i = 0; i < d.size() && i < samples.points.size(); ++i)
+    if (std::isfinite(d[i]) && d[i] > best) {
+      best = d[i];
+      acc.worst_point_m = samples.points[i];
+    }
   return acc;
 }
 

@@ -25,6 +25,10 @@ struct ReconstructionOptions {
   std::optional<double> voxel_size_m;
   int max_frames = 0;  // 0: all
   bool extract_mesh = true;
+  /// Fuse every frame at its ground-truth pose instead of tracking (the
+  /// floor of the surface error; frames without one are rejected).
+  /// @throws InputError from reconstructSession when the session has no ground truth.
+  bool ground_truth_poses = false;
 };
 
 struct ReconstructionResult {
@@ -65,20 +69,42 @@ ReconstructionResult reconstructSession(
 double absoluteTrajectoryRmse(const std::map<int, Pose>& estimated, const Session& session,
                               bool align);
 
+/// The rigid motion (Horn / Umeyama, no scale) that best maps the estimated
+/// camera positions onto the ground truth's: T_truth_estimate. The world of
+/// a reconstruction is fixed by its first pose (the hardware's, whose
+/// lever-arm error on an uneven floor is millimetres); evaluations remove
+/// that gauge as the TUM tools do. Identity when fewer than 3 frames have both.
+Pose trajectoryAlignment(const std::map<int, Pose>& estimated, const Session& session);
+
 struct SurfaceAccuracy {
-  double mean_m = 0;
+  double mean_m = 0;  // two-sided: over the samples of both directions
   double rms_m = 0;
-  double max_m = 0;
+  double max_m = 0;  // the Hausdorff distance
   std::size_t samples = 0;
+  /// Each direction alone (where the error comes from): reconstruction to
+  /// ground truth (extra or misplaced surface), ground truth to
+  /// reconstruction (missing or misplaced surface).
+  double max_reconstruction_to_truth_m = 0;
+  double max_truth_to_reconstruction_m = 0;
+  double mean_reconstruction_to_truth_m = 0;
+  double mean_truth_to_reconstruction_m = 0;
+  /// Where the largest distance was found (world, metres).
+  Eigen::Vector3d worst_point_m = Eigen::Vector3d::Zero();
 };
 
 /// Two-sided distance between the reconstruction near the subject (within
-/// `near_m` of `subject`) and the subject's seen surface `visible`, both cut
-/// to `region` (the volume: what could be reconstructed), with the
-/// comparison engine (exact closest points). @throws InputError for empty meshes.
+/// `near_m` of `subject`) and the subject's seen surface `visible`, with the
+/// comparison engine (exact closest points, 200k face samples each way).
+/// Both are cut to the same box, `region` (the volume, in the
+/// reconstruction's frame) shrunk by 1 cm, so that neither the volume's
+/// border nor surface outside it counts. `T_truth_reconstruction` maps the
+/// reconstruction's frame into the ground truth's (see trajectoryAlignment);
+/// the ground-truth meshes are moved by its inverse. @throws InputError for
+/// empty meshes.
 SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject,
                                 const TriangleMesh& visible, const AxisBox& region,
-                                double near_m = 0.02);
+                                double near_m = 0.02,
+                                const Pose& T_truth_reconstruction = Pose::Identity());
 
 /// The volume's box in world coordinates.
 AxisBox volumeBox(const VolumeParams& volume);

@@ -7,13 +7,16 @@
 namespace headscan::fusion {
 namespace {
 
-TEST(FusionParams, DefaultsAreThePaperAndTheIssue) {
+TEST(FusionParams, DefaultsAreTheIssueAndTheMeasuredPoseFusion) {
   const FusionParams p;
   EXPECT_EQ(p.validate(), "");
   EXPECT_EQ(p.volume.resolution, 256);
   EXPECT_DOUBLE_EQ(p.volume.voxel_size_m, 0.002);
-  EXPECT_DOUBLE_EQ(p.pose.icp_weight, 0.8);
-  EXPECT_DOUBLE_EQ(p.pose.hardware_weight, 0.2);
+  // The hardware motion as a prior inside ICP, no absolute blend afterwards
+  // (docs/fusion.md: measured better than the paper's 0.8 / 0.2).
+  EXPECT_TRUE(p.pose.use_hardware);
+  EXPECT_TRUE(p.pose.prior_in_icp);
+  EXPECT_DOUBLE_EQ(p.pose.hardware_weight, 0.0);
   // 256^3 voxels of 4 bytes: 64 MiB, within the 150 MB budget.
   EXPECT_LE(256.0 * 256 * 256 * 4, 150e6);
 }
@@ -25,6 +28,9 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.icp.iterations[2] = 7;
   p.pose.mode = BlendMode::Relative;
   p.pose.icp_weight = 0.6;
+  p.pose.prior_in_icp = false;
+  p.pose.prior_sigma_translation_m = 0.01;
+  p.icp.huber_delta_m = 0.004;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
   EXPECT_TRUE(q.volume.origin_m.isApprox(p.volume.origin_m));
@@ -44,6 +50,9 @@ TEST(FusionParams, BadFieldsNameTheField) {
   }
   EXPECT_THROW(FusionParams::fromJson({{"icp", {{"max_distance_m", "far"}}}}, "m"), InputError);
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"mode", "sideways"}}}}, "m"), InputError);
+  EXPECT_THROW(FusionParams::fromJson({{"pose", {{"prior_sigma_rotation_deg", 0}}}}, "m"),
+               InputError);
+  EXPECT_THROW(FusionParams::fromJson({{"icp", {{"huber_delta_m", -1}}}}, "m"), InputError);
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"icp_weight", 0}, {"hardware_weight", 0}}}}, "m"),
                InputError);
 }

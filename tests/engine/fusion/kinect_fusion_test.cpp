@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include "synthetic_scene.h"
@@ -126,6 +127,63 @@ TEST(KinectFusion, HardwarePoseIsTheInitialGuessForLargeMotions) {
     EXPECT_EQ(r.record.state, TrackingState::Good) << i << ": " << r.record.reason;
     EXPECT_LT(translationDistanceBetween(r.pose, truth), 0.002) << i;
   }
+}
+
+// A near-round "head" (a ball with a small nose) on a table, orbited as the
+// robot does, with the hardware pose of the simulator's faults: the IMU's
+// accelerometer bias tilts its orientation by 2 degrees (settling over 4
+// frames) and wheel slip makes odometry run 1 % ahead along the circle. Our default (the hardware
+// motion as a prior inside ICP) must track within 3 mm; the paper's absolute 0.8 / 0.2 blend (the
+// old default) is pulled towards the biased pose every frame.
+struct BiasedOrbit {
+  test::Scene scene;
+  CameraIntrinsics K = test::testCamera();
+  BiasedOrbit() {
+    scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0});
+    scene.spheres.push_back({{0.0, 0.0, 0.12}, 0.1});
+    scene.spheres.push_back({{0.095, 0.0, 0.13}, 0.02});
+  }
+  static Pose truth(int i) { return test::orbitPose(i * 0.05, 0.8, 0.3); }
+  // Exact at the start (the filter starts from the mount's attitude), the
+  // tilt settling to the biased gravity within a few frames.
+  static Pose hardware(int i) {
+    Pose hw = test::orbitPose(i * 0.05 * 1.01, 0.8, 0.3);
+    const double tilt = 2.0 * M_PI / 180 * std::min(1.0, i / 4.0);
+    hw.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()).matrix() * hw.linear();
+    return hw;
+  }
+  // Largest camera position error over the run, metres.
+  double run(const FusionParams& p, int frames, int* lost) const {
+    KinectFusion kf(p, K);
+    kf.setInitialPose(truth(0));
+    double worst = 0;
+    *lost = 0;
+    for (int i = 0; i < frames; ++i) {
+      const FrameResult r = kf.processFrame(scene.render(K, truth(i)), hardware(i), i);
+      *lost += r.record.state == TrackingState::Lost;
+      worst = std::max(worst, translationDistanceBetween(r.pose, truth(i)));
+    }
+    return worst;
+  }
+};
+
+TEST(KinectFusion, DefaultTracksANearRoundHeadDespiteABiasedHardwarePose) {
+  const BiasedOrbit orbit;
+  FusionParams ours = testParams();
+  ours.volume.origin_m = volumeOriginForCentre(ours.volume, {0, 0, 0.12});
+  int lost = 0;
+  const double ours_err = orbit.run(ours, 20, &lost);
+  EXPECT_EQ(lost, 0);
+  EXPECT_LT(ours_err, 0.004);
+
+  FusionParams paper = ours;
+  paper.pose.prior_in_icp = false;
+  paper.pose.icp_weight = 0.8;
+  paper.pose.hardware_weight = 0.2;
+  const double paper_err = orbit.run(paper, 20, &lost);
+  EXPECT_GT(paper_err, 0.004) << "the old default met the bound: the guard would not catch it";
+  std::printf("largest position error: ours %.2f mm, the paper's blend %.2f mm\n", ours_err * 1000,
+              paper_err * 1000);
 }
 
 }  // namespace
