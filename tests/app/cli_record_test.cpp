@@ -122,6 +122,42 @@ TEST(CliRecord, KilledMidScanKeepsEveryAcknowledgedFrameAndReconstructs) {
   EXPECT_GT(nlohmann::json::parse(rec.out)["triangles"].get<int>(), 1000);
 }
 
+TEST(CliRecord, CtrlCStopsInOrderAndClosesTheSession) {
+  const auto dir = test::scratchDir("cli-record-sigint");
+  const auto out = dir / "scan";
+  const auto json = dir / "record.json";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int o = ::open(json.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 0);
+    ::dup2(o, 1);
+    ::dup2(null, 2);
+    const std::string cli = test::cliPath().string();
+    ::execl(cli.c_str(), cli.c_str(), "record", "--camera", "sim", "--robot", "sim", "--out",
+            out.c_str(), "--json", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(std::filesystem::exists(out / "frames.csv") && acknowledgedLines(out) >= 3))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["stop_reason"], "interrupted");
+  EXPECT_TRUE(j["complete"].get<bool>());
+  const Session s = Session::open(out);
+  EXPECT_TRUE(s.manifest().complete);
+  EXPECT_TRUE(s.warnings().empty()) << s.warnings().front();
+  EXPECT_EQ(s.frameCount(), j["frames_acknowledged"].get<int>());
+  EXPECT_GE(s.frameCount(), 3);
+}
+
 #ifdef HEADSCAN_EMULATED_BOARD_EXE
 /// Waits for a child with a deadline; false when it did not end in time.
 bool waitFor(pid_t pid, int& status, double seconds) {
