@@ -87,6 +87,7 @@ nlohmann::json SelectionParams::toJson() const {
           {"max_planes", max_planes},
           {"support_search_radius_factor", support_search_radius_factor},
           {"floor_gap_m", floor_gap_m},
+          {"parallel_tolerance_deg", parallel_tolerance_deg},
           {"min_support_extent_m", min_support_extent_m},
           {"table_clearance_m", table_clearance_m},
           {"top_margin_m", top_margin_m},
@@ -111,6 +112,7 @@ SelectionParams SelectionParams::fromJson(const nlohmann::json& j, const std::st
   readField(j, "max_planes", p.max_planes, source);
   readField(j, "support_search_radius_factor", p.support_search_radius_factor, source);
   readField(j, "floor_gap_m", p.floor_gap_m, source);
+  readField(j, "parallel_tolerance_deg", p.parallel_tolerance_deg, source);
   readField(j, "min_support_extent_m", p.min_support_extent_m, source);
   readField(j, "table_clearance_m", p.table_clearance_m, source);
   readField(j, "top_margin_m", p.top_margin_m, source);
@@ -140,6 +142,8 @@ std::string SelectionParams::validate() const {
   if (!(std::isfinite(min_support_extent_m) && min_support_extent_m >= 0))
     return "min_support_extent_m must be >= 0";
   if (!positive(floor_gap_m)) return "floor_gap_m must be > 0";
+  if (!(parallel_tolerance_deg >= 0 && parallel_tolerance_deg < 90))
+    return "parallel_tolerance_deg must be in [0, 90)";
   if (!(std::isfinite(table_clearance_m) && table_clearance_m >= 0))
     return "table_clearance_m must be >= 0";
   if (!(std::isfinite(top_margin_m) && top_margin_m >= 0)) return "top_margin_m must be >= 0";

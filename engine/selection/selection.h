@@ -59,8 +59,14 @@ struct SelectionParams {
   /// points are ignored; the search stops at the first such plane.
   double min_plane_fraction = 0.01;
   int max_planes = 8;
-  /// A candidate this much (or more) below another candidate is the floor.
+  /// A candidate this much (or more) below another candidate parallel to it
+  /// (within `parallel_tolerance_deg`) is the floor.
   double floor_gap_m = 0.25;
+  /// Floor and table, or a slab's top and underside, are parallel; a plane
+  /// RANSAC lays through a curved surface (a bust's chest or shoulders, in a
+  /// reconstruction whose volume holds no floor) is tilted from the table by
+  /// ten degrees or more and must not make the table look like a floor.
+  double parallel_tolerance_deg = 5.0;
   /// The support's cluster must span at least this much in the plane (a
   /// table, not the tangent cap under a round object).
   double min_support_extent_m = 0.2;

@@ -208,8 +208,11 @@ Selection selectTable(const std::vector<Vec3f>& points, const std::vector<Pose>&
     auto lowest =
         std::max_element(candidates.begin(), candidates.end(),
                          [](const auto& a, const auto& b) { return a.camHeight < b.camHeight; });
+    const double cosParallel = std::cos(params.parallel_tolerance_deg * M_PI / 180.0);
     for (const auto& c : candidates)
-      if (c.camHeight < lowest->camHeight - params.floor_gap_m) lowest->floor = true;
+      if (c.camHeight < lowest->camHeight - params.floor_gap_m &&
+          c.normal.dot(lowest->normal) >= cosParallel)
+        lowest->floor = true;
   }
 
   progress.report(0.6, "select table: support");
@@ -241,41 +244,47 @@ Selection selectTable(const std::vector<Vec3f>& points, const std::vector<Pose>&
     ec.setInputCloud(cloud);
     std::vector<pcl::PointIndices> clusters;
     ec.extract(clusters);
+    // The support is the nearest cluster that is wide: the tangent cap under
+    // a round object is not a table, and neither is a sliver of table top
+    // that the TSDF left beside a small head's base (both measured: a 0.23 m
+    // head on a reconstructed table has such slivers nearer its axis than
+    // the table top round it).
+    const Eigen::Vector3d ax = perpendicularAxis(c.normal, Eigen::Vector3d::UnitX());
+    const Eigen::Vector3d ay = c.normal.cross(ax);
     double bestDist = std::numeric_limits<double>::infinity();
     const pcl::PointIndices* near = nullptr;
     for (const auto& cl : clusters) {
+      Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
+      double dist = std::numeric_limits<double>::infinity();
       for (int i : cl.indices) {
-        Eigen::Vector3d q = c.inliers[i] - c.axisPoint;
+        const Eigen::Vector3d& p = c.inliers[i];
+        const Eigen::Vector2d uv(ax.dot(p), ay.dot(p));
+        lo = lo.cwiseMin(uv);
+        hi = hi.cwiseMax(uv);
+        Eigen::Vector3d q = p - c.axisPoint;
         q -= q.dot(c.normal) * c.normal;
-        if (q.norm() < bestDist) {
-          bestDist = q.norm();
-          near = &cl;
-        }
+        dist = std::min(dist, q.norm());
+      }
+      if ((hi - lo).maxCoeff() < params.min_support_extent_m) continue;
+      if (dist < bestDist) {
+        bestDist = dist;
+        near = &cl;
       }
     }
     if (!near) continue;
     for (int i : near->indices)
       c.support.push_back(c.inliers[i]);
-    // A support is wide: the tangent cap under a round object is not a table.
-    const Eigen::Vector3d ax = perpendicularAxis(c.normal, Eigen::Vector3d::UnitX());
-    const Eigen::Vector3d ay = c.normal.cross(ax);
-    Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
-    for (const auto& p : c.support) {
-      const Eigen::Vector2d q(ax.dot(p), ay.dot(p));
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    if ((hi - lo).maxCoeff() < params.min_support_extent_m) {
-      c.support.clear();
-      continue;
-    }
     if (!best || c.support.size() > best->support.size()) best = &c;
   }
+  if (std::getenv("HEADSCAN_DEBUG_SELECTION"))
+    for (const auto& c : candidates)
+      std::fprintf(stderr, "plane height=%.3f support=%zu%s%s\n", c.height, c.support.size(),
+                   c.floor ? " floor" : "", &c == best ? " best" : "");
   // The top of a slab is what things stand on: a plane just above the best
-  // one (within floor_gap_m, about as large) wins, since the lower one can
-  // only be a slab's underside or a shelf below the support.
+  // one (within floor_gap_m, parallel to it, about as large) wins, since the
+  // lower one can only be a slab's underside or a shelf below the support.
   if (best) {
-    const double cosTilt = std::cos(params.max_plane_tilt_deg * M_PI / 180.0);
+    const double cosTilt = std::cos(params.parallel_tolerance_deg * M_PI / 180.0);
     Candidate* top = best;
     for (auto& c : candidates) {
       if (&c == best || c.support.empty() || c.normal.dot(best->normal) < cosTilt) continue;

@@ -11,3 +11,6 @@ headscan_test(selection_test SOURCES selection_test.cpp DEPS ${selection_test_de
 if(TARGET headscan::devices_sim)
   target_compile_definitions(selection_test PRIVATE HEADSCAN_HAVE_SIM=1)
 endif()
+# Simulate, reconstruct, select through the CLI, scored against ground truth.
+headscan_test(reconstructed_selection_test SOURCES reconstructed_selection_test.cpp
+  DEPS headscan::engine_selection headscan::engine_io TIMEOUT 600)

@@ -1,0 +1,102 @@
+// Scoring a selection against the simulator's ground truth (see
+// selection_score.h).
+
+#include "engine/selection/selection_score.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "engine/compare/alignment.h"
+#include "engine/compare/distance.h"
+#include "engine/compare/sampling.h"
+#include "engine/core/error.h"
+
+namespace headscan {
+
+namespace {
+
+std::vector<Vec3d> areaSamples(const TriangleMesh& mesh, std::size_t count,
+                               const Progress& progress) {
+  compare::SamplingParams sp;
+  sp.method = compare::Sampling::Face;
+  sp.samples = count;
+  sp.seed = 7;
+  return compare::sampleSurface(mesh, sp, progress).points;
+}
+
+// Fraction of `points` with a point of the indexed surface within `tol`.
+double coveredFraction(const std::vector<Vec3d>& points, const compare::TriangleIndex& index,
+                       double tol, const Progress& progress) {
+  std::size_t near = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if ((i & 4095) == 0) progress.checkCancelled();
+    if (index.closest(points[i], tol).face >= 0) ++near;
+  }
+  return points.empty() ? 0.0 : static_cast<double>(near) / static_cast<double>(points.size());
+}
+
+}  // namespace
+
+SelectionScore scoreSelection(const TriangleMesh& selected, const TriangleMesh& subject,
+                              const TriangleMesh& visible, const Eigen::Vector3d& up,
+                              double cut_height_m, const SelectionScoreParams& params,
+                              const TriangleMesh* reconstruction, const Progress& progress) {
+  if (!up.allFinite() || up.norm() < 1e-9) throw InputError(std::string("up"), "not a direction");
+  if (!(params.tolerance_m > 0) || !std::isfinite(params.tolerance_m))
+    throw InputError(std::string("tolerance"), "must be a positive length in metres");
+  if (params.samples == 0) throw InputError(std::string("samples"), "must be at least 1");
+  if (!(params.align_trim_fraction > 0 && params.align_trim_fraction <= 1))
+    throw InputError(std::string("align_trim_fraction"), "must be in (0, 1]");
+  compare::validateMesh(selected, "selected");
+  compare::validateMesh(subject, "subject");
+  compare::validateMesh(visible, "visible");
+  if (reconstruction) compare::validateMesh(*reconstruction, "reconstruction");
+  const Eigen::Vector3d u = up.normalized();
+
+  SelectionScore s;
+  progress.report(0.0, "score: samples");
+  std::vector<Vec3d> vis;
+  for (const Vec3d& p : areaSamples(visible, params.samples, progress))
+    if (u.dot(p) >= cut_height_m) vis.push_back(p);
+  if (vis.empty())
+    throw InputError(std::string("visible"),
+                     "no visible area above the cut height " + std::to_string(cut_height_m) + " m");
+  s.visible_samples = vis.size();
+
+  TriangleMesh sel = selected;
+  TriangleMesh rec;
+  if (reconstruction) rec = *reconstruction;
+  if (params.align) {
+    progress.report(0.1, "score: align");
+    compare::AlignParams ap;
+    ap.coarse = compare::CoarseAlignment::None;  // already close: only the drift to undo
+    ap.trim_fraction = params.align_trim_fraction;
+    const compare::AlignResult ar = compare::alignMeshes(sel, subject, ap, progress.sub(0.1, 0.5));
+    compare::applySimilarity(sel, ar.transform);
+    if (reconstruction) compare::applySimilarity(rec, ar.transform);
+    // The shift where the subject is (a rotation about the origin moves it too).
+    const Eigen::Vector3d c = subject.bounds().center();
+    s.align_shift_m = (ar.transform.apply(c) - c).norm();
+    s.align_angle_deg = ar.transform.angle() * 180.0 / M_PI;
+    s.align_rms_m = ar.rms_point_to_point;
+  }
+
+  progress.report(0.5, "score: kept");
+  const compare::TriangleIndex selIndex(sel, "selected");
+  s.visible_kept = coveredFraction(vis, selIndex, params.tolerance_m, progress);
+  s.visible_reconstructed = 1.0;
+  if (reconstruction) {
+    const compare::TriangleIndex recIndex(rec, "reconstruction");
+    s.visible_reconstructed = coveredFraction(vis, recIndex, params.tolerance_m, progress);
+  }
+  progress.report(0.8, "score: other");
+  const std::vector<Vec3d> own = areaSamples(sel, params.samples, progress);
+  s.selected_samples = own.size();
+  const compare::TriangleIndex subjectIndex(subject, "subject");
+  s.other_fraction = 1.0 - coveredFraction(own, subjectIndex, params.tolerance_m, progress);
+  progress.report(1.0, "score");
+  return s;
+}
+
+}  // namespace headscan
