@@ -760,17 +760,22 @@ std::unique_ptr<RobotSource> openSerialRobot(const std::string& device_path,
 }
 
 std::vector<std::string> findArduinoPorts() {
+  return findArduinoPorts("/dev", "/sys/class/tty");
+}
+
+std::vector<std::string> findArduinoPorts(const std::filesystem::path& dev_dir,
+                                          const std::filesystem::path& sys_class_tty) {
   namespace fs = std::filesystem;
   std::vector<std::string> out;
   try {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator("/dev", ec)) {
+    for (const auto& entry : fs::directory_iterator(dev_dir, ec)) {
       const std::string name = entry.path().filename().string();
       if (name.rfind("ttyACM", 0) != 0 && name.rfind("ttyUSB", 0) != 0) continue;
       // /sys/class/tty/<name>/device is the USB interface; idVendor sits on
       // the USB device above it (one level for ACM, two for some adapters).
       std::string vid;
-      const fs::path dev = fs::path("/sys/class/tty") / name / "device";
+      const fs::path dev = sys_class_tty / name / "device";
       for (const fs::path& up : {dev / ".." / "idVendor", dev / ".." / ".." / "idVendor"}) {
         std::ifstream f(up);
         if (f >> vid) break;

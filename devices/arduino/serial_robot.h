@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -113,5 +114,8 @@ std::unique_ptr<RobotSource> openSerialRobot(const std::string& device_path,
 /// (0403); a port whose vendor cannot be read is listed too. Sorted; never
 /// throws; empty when nothing is attached.
 std::vector<std::string> findArduinoPorts();
+/// The same over other roots than /dev and /sys/class/tty (for tests).
+std::vector<std::string> findArduinoPorts(const std::filesystem::path& dev_dir,
+                                          const std::filesystem::path& sys_class_tty);
 
 }  // namespace headscan

@@ -15,6 +15,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <thread>
@@ -452,9 +454,43 @@ TEST(SerialRobotSafety, ClosingTheDriverStopsTheMotors) {
   EXPECT_LT(std::chrono::duration<double>(halts.back().at - t0).count(), 0.1);
 }
 
-TEST(SerialRobot, FindArduinoPortsListsOnlySerialDevices) {
-  const auto ports = findArduinoPorts();
-  for (const auto& p : ports)
+TEST(SerialRobot, FindArduinoPortsFiltersByUsbVendor) {
+  namespace fs = std::filesystem;
+  const fs::path root = test::scratchDir("serial_find_ports");
+  const fs::path dev = root / "dev", sys = root / "sys" / "class" / "tty", usb = root / "usb";
+  fs::create_directories(dev);
+  fs::create_directories(sys);
+  // As sysfs lays them out: an ACM port's `device` is the USB interface, one
+  // level below the device's idVendor; a USB-serial adapter's is its port,
+  // two levels below.
+  auto usbDevice = [&](const std::string& name, const std::string& vid, int depth) {
+    fs::path d = usb / name;
+    fs::create_directories(d);
+    std::ofstream(d / "idVendor") << vid << "\n";
+    for (int i = 0; i < depth; ++i)
+      d /= "sub" + std::to_string(i);
+    fs::create_directories(d);
+    return d;
+  };
+  auto port = [&](const std::string& name, const fs::path* device) {
+    std::ofstream(dev / name).put('\n');  // stands for the device node
+    fs::create_directories(sys / name);
+    if (device) fs::create_directory_symlink(*device, sys / name / "device");
+  };
+  const fs::path mega = usbDevice("mega", "2341", 1), ch340 = usbDevice("ch340", "1a86", 2),
+                 cp210x = usbDevice("cp210x", "10c4", 2), ftdi = usbDevice("ftdi", "0403", 2);
+  port("ttyACM0", &mega);
+  port("ttyUSB0", &ch340);
+  port("ttyUSB1", &cp210x);  // not a vendor Arduino boards use
+  port("ttyUSB2", &ftdi);
+  port("ttyUSB3", nullptr);  // vendor unreadable: still a candidate
+  port("ttyS0", nullptr);    // not USB
+  const auto found = findArduinoPorts(dev, sys);
+  const std::vector<std::string> want = {(dev / "ttyACM0").string(), (dev / "ttyUSB0").string(),
+                                         (dev / "ttyUSB2").string(), (dev / "ttyUSB3").string()};
+  EXPECT_EQ(found, want);
+  EXPECT_TRUE(findArduinoPorts(root / "nowhere", sys).empty());
+  for (const auto& p : findArduinoPorts())  // this machine's: whatever is attached
     EXPECT_TRUE(p.rfind("/dev/ttyACM", 0) == 0 || p.rfind("/dev/ttyUSB", 0) == 0) << p;
 }
 
