@@ -302,12 +302,15 @@ RecordingResult Recorder::run(const Progress& progress,
       throw;
     }
   }
-  s.startHost = hostNow();
-  s.rateHost = s.startHost;
+  {
+    std::lock_guard lock(s.statusMutex);  // status() may be read from another thread
+    s.startHost = hostNow();
+    s.rateHost = s.startHost;
+  }
   measureBoard();
   std::thread writerThread([&s, this] { s.writerLoop(options_.clock_update_interval_s); });
 
-  double lastStatus = s.startHost, lastBoard = s.startHost;
+  double lastStatus = hostNow(), lastBoard = lastStatus;
   std::optional<double> lastQueuedT;  // timestamp of the last frame handed to the writer
   std::optional<double> dropRunStart;
   int dropRun = 0;
