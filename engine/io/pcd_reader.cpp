@@ -57,6 +57,15 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
     const std::size_t lineEnd = stop == std::string::npos ? bytes.size() : stop;
     const std::string_view line(bytes.data() + pos, lineEnd - pos);
     pos = stop == std::string::npos ? bytes.size() : stop + 1;
+    // A PCD header is ASCII text. PCL parses it with iostreams and was seen
+    // (fuzz_pcd) to ask for a 100-TB string behind a VIEWPOINT line holding
+    // bytes 0xFF; nothing but text reaches it.
+    for (const char c : line) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u >= 127 || (u < 32 && c != '\t' && c != '\r'))
+        throw InputError(file, "not a PCD file (a byte that is not text in the header line " +
+                                   shown(line) + ")");
+    }
     const auto w = words(line);
     if (w.empty() || w[0].front() == '#') continue;
     auto numbers = [&](std::vector<std::uint64_t>& out) {
@@ -92,7 +101,14 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
       h.data = std::string(w[1]);
       h.bodyOffset = pos;
       break;
-    } else if (w[0] != "VERSION" && w[0] != "VIEWPOINT") {
+    } else if (w[0] == "VIEWPOINT") {
+      // tx ty tz qw qx qy qz
+      double v = 0;
+      bool ok = w.size() == 8;
+      for (std::size_t i = 1; ok && i < w.size(); ++i)
+        ok = parseNumber(w[i], v) && std::isfinite(v);
+      if (!ok) throw InputError(file, "bad VIEWPOINT line " + shown(line) + " (7 finite numbers)");
+    } else if (w[0] != "VERSION") {
       throw InputError(file, "not a PCD file (unknown header line " + shown(line) + ")");
     }
   }

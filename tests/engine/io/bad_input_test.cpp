@@ -228,6 +228,19 @@ TEST_F(BadInputTest, PcdFieldsPclWouldMisreadAreRefused) {
   expectInputError([&] { readPointCloud(none); }, none, "field 'y' has COUNT 0");
   const auto pts = pcd("points.pcd", "x y z", "4 4 4", "F F F", "1 1 1", "3");
   expectInputError([&] { readPointCloud(pts); }, pts, "POINTS 3 is not WIDTH x HEIGHT (2 x 1)");
+  // Bytes that are not text in a header line (fuzz_pcd: PCL asked for a
+  // 100-TB string behind such a VIEWPOINT line), and a VIEWPOINT that is not
+  // 7 numbers.
+  const auto bin = file("viewpoint.pcd",
+                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                        "WIDTH 2\nHEIGHT 1\nVIEWPOINT \xff\xff\xff\xff"
+                        "0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  expectInputError([&] { readPointCloud(bin); }, bin, "a byte that is not text");
+  const auto vp = file("viewpoint6.pcd",
+                       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                       "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 nan\nPOINTS 2\nDATA ascii\n"
+                       "1 2 3\n4 5 6\n");
+  expectInputError([&] { readPointCloud(vp); }, vp, "bad VIEWPOINT line");
   // The same header with consistent fields reads.
   EXPECT_EQ(readPointCloud(pcd("good.pcd", "x y z", "4 4 8", "F F F", "1 1 1", "2")).points.size(),
             2u);
