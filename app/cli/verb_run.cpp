@@ -47,9 +47,18 @@ class RunVerb : public Verb {
     command.add_option("--hollow", hollow_, "Wall thickness in millimetres (0: solid)")
         ->default_val(0.0);
     command.add_flag("--no-slice", noSlice_, "Stop at the STL");
+    command.add_option("--frames", frames_, "Fuse only the first N frames (default: all)");
+    command.add_option("--voxel", voxel_, "Reconstruction voxel, metres (default 0.002)");
+    command.add_option("--size", size_,
+                       "Side of the reconstruction volume, metres (default: table 0.768, seated "
+                       "0.512)");
+    command.add_option("--resolution", resolution_,
+                       "Samples along the bust's longest side for the repair (default 256)");
   }
 
   int run(Console& console) override {
+    if (frames_ < 0 || voxel_ < 0 || size_ < 0)
+      throw InputError(std::string("--frames/--voxel/--size"), "must not be negative");
     const PrinterProfile printer = findPrinterProfile(printer_);
     std::filesystem::create_directories(out_);
     const Session session = Session::open(session_);
@@ -62,6 +71,11 @@ class RunVerb : public Verb {
     }
     const SelectionMode smode = selectionModeFromString(mode);
     fusion::ReconstructionOptions ro;
+    ro.max_frames = frames_;
+    ro.voxel_size_m = voxel_ > 0 ? voxel_ : 0.002;
+    // Algorithm 1 needs the table in the volume: the default 0.512 m cube,
+    // centred on the head, stops about 7 cm above the table under a bust.
+    ro.size_m = size_ > 0 ? size_ : (smode == SelectionMode::Table ? 0.768 : 0.512);
     const auto rec = fusion::reconstructSession(session, ro, Progress(&console, 0.0, 0.6));
     const auto recFile = std::filesystem::path(out_) / "reconstruction.ply";
     writeMesh(recFile, rec.mesh);
@@ -82,6 +96,7 @@ class RunVerb : public Verb {
       scale.height_mm = height_;
     }
     PrintableParams pp;
+    pp.resolution = resolution_;
     Eigen::Vector3d size = bust.bounds().size();
     size.z() -= pp.base_cut;
     const ScaleDecision d = chooseScale(size, printer, scale);
@@ -134,7 +149,8 @@ class RunVerb : public Verb {
 
  private:
   std::string session_, printer_, out_, mode_;
-  double height_ = 0, hollow_ = 0;
+  double height_ = 0, hollow_ = 0, voxel_ = 0, size_ = 0;
+  int frames_ = 0, resolution_ = 256;
   bool noSlice_ = false;
 };
 
