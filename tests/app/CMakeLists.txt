@@ -17,6 +17,9 @@ headscan_test(test_cli_mesh
 headscan_test(test_cli_print
   SOURCES cli_print_test.cpp ../engine/print/loopback_server.cpp
   DEPS headscan::engine_session headscan::engine_io headscan_test_scenes nlohmann_json::nlohmann_json Threads::Threads)
+headscan_test(test_cli_reconstruct
+  SOURCES cli_reconstruct_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
 headscan_test(test_cli_record
   SOURCES cli_record_test.cpp
   DEPS headscan::engine_session nlohmann_json::nlohmann_json)
