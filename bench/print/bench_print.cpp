@@ -116,7 +116,11 @@ int main(int argc, char** argv) {
       }
       StageClock clock;
       const auto t0 = std::chrono::steady_clock::now();
-      const TriangleMesh m = makePrintable(open, p, nullptr, Progress(&clock));
+      PrintableReport rep;
+      const TriangleMesh m = makePrintable(open, p, &rep, Progress(&clock));
+      if (k == 0 && hollow == 0)
+        std::printf("repair grid: %d x %d x %d samples of %.2f mm\n", rep.dims[0], rep.dims[1],
+                    rep.dims[2], rep.voxel * 1000);
       const double tr = seconds(t0);
       clock.stop();
       const auto t1 = std::chrono::steady_clock::now();
