@@ -37,7 +37,6 @@
 #include "widgets/layer_panel.h"
 #include "widgets/log_widget.h"
 #include "widgets/properties_panel.h"
-#include "widgets/studio_features.h"
 #include "widgets/studio_settings.h"
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
@@ -46,12 +45,8 @@
 #include "widgets/view3d.h"
 #include "widgets/wizards/wizards.h"
 
-#ifdef HEADSCAN_STUDIO_SESSIONS
-#include "widgets/session_layer.h"
-#endif
-#ifdef HEADSCAN_STUDIO_BUST
 #include "engine/subject/procedural_bust.h"
-#endif
+#include "widgets/session_layer.h"
 
 // Resources of a static library are registered by hand (the linker drops
 // their static initialisers); Q_INIT_RESOURCE must be outside a namespace.
@@ -269,7 +264,6 @@ void MainWindow::createActions() {
     a->setObjectName(QStringLiteral("wizard-") + name);
     actions_.erase(name);
     actions_[a->objectName()] = a;
-    a->setEnabled(wizardAvailable(name));
   }
   add("printerHosts", QIcon(QStringLiteral(":/icons/printer.svg")), QKeySequence(),
       [this] { printerHostsDialog(); });
@@ -408,12 +402,6 @@ void MainWindow::retranslate() {
   text("printerHosts", tr("&Printer Hosts…"));
   text("about", tr("&About headscan studio"));
   retranslateUndo();
-  for (const QString& name : {QStringLiteral("device-check"), QStringLiteral("robot-loop"),
-                              QStringLiteral("live-scan"), QStringLiteral("head-crop"),
-                              QStringLiteral("scale-to-printer"), QStringLiteral("hausdorff")}) {
-    QAction* a = action(QStringLiteral("wizard-") + name);
-    if (a && !wizardAvailable(name)) a->setToolTip(tr("%1 (not in this build)").arg(a->toolTip()));
-  }
   file_menu_->setTitle(tr("&File"));
   recent_menu_->setTitle(tr("Open &Recent"));
   edit_menu_->setTitle(tr("&Edit"));
@@ -482,11 +470,7 @@ void MainWindow::updateActions() {
   action(QStringLiteral("colourLayer"))->setEnabled(l != nullptr);
   action(QStringLiteral("toggleLayer"))->setEnabled(l != nullptr);
   action(QStringLiteral("cancelTask"))->setEnabled(busy);
-#ifdef HEADSCAN_STUDIO_BUST
   action(QStringLiteral("bust"))->setEnabled(!busy);
-#else
-  action(QStringLiteral("bust"))->setEnabled(false);
-#endif
 }
 
 bool MainWindow::openPath(const QString& path) {
@@ -497,7 +481,6 @@ bool MainWindow::openPath(const QString& path) {
   }
   const QFileInfo info(path);
   if (info.isDir()) {
-#ifdef HEADSCAN_STUDIO_SESSIONS
     settings_->setLastFolder(QStringLiteral("session"), info.absolutePath());
     settings_->addRecentFile(info.absoluteFilePath());
     updateRecentMenu();
@@ -509,10 +492,6 @@ bool MainWindow::openPath(const QString& path) {
           doc_->undoStack()->push(new AddLayerCommand(doc_, layer));
           log_->info(tr("Session %1 opened").arg(layer.source));
         });
-#else
-    log_->error(tr("%1: sessions are not supported by this build").arg(path));
-    return false;
-#endif
   }
   if (!isReadable(path)) {
     log_->error(tr("%1: not a format headscan reads (PLY, OBJ, STL, OFF, PCD)").arg(path));
@@ -560,7 +539,6 @@ bool MainWindow::saveCurrentLayer(const QString& path) {
 }
 
 bool MainWindow::addProceduralBust() {
-#ifdef HEADSCAN_STUDIO_BUST
   return tasks_->run<std::shared_ptr<TriangleMesh>>(
       tr("Building the procedural bust"),
       [](const Progress& p) {
@@ -574,10 +552,6 @@ bool MainWindow::addProceduralBust() {
         layer.mesh = mesh;
         doc_->undoStack()->push(new AddLayerCommand(doc_, layer));
       });
-#else
-  log_->error(tr("The procedural bust is not in this build."));
-  return false;
-#endif
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {
@@ -595,7 +569,7 @@ bool MainWindow::saveScreenshot(const QString& path) {
 QWizard* MainWindow::showWizard(const QString& name) {
   QWizard* w = createWizard(name, context(), this);
   if (!w) {
-    log_->warning(tr("The %1 wizard is not in this build.").arg(name));
+    log_->warning(tr("There is no wizard named %1.").arg(name));
     return nullptr;
   }
   w->setAttribute(Qt::WA_DeleteOnClose);

@@ -61,8 +61,8 @@ class MainWindow : public QMainWindow {
   bool addProceduralBust();
   bool saveScreenshot(const QString& path);
   /// Shows the wizard named "device-check", "robot-loop", "live-scan",
-  /// "head-crop", "scale-to-printer" or "hausdorff"; returns it (nullptr
-  /// when this build lacks it).
+  /// "head-crop", "scale-to-printer" or "hausdorff" (built now, not at
+  /// start-up); returns it (nullptr for another name).
   QWizard* showWizard(const QString& name);
   void setLanguage(const QString& code);
 

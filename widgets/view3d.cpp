@@ -10,6 +10,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMapper.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -21,11 +22,16 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
+#include <QElapsedTimer>
+#include <QFutureWatcher>
 #include <QLabel>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <cstring>
 
 #include "widgets/document.h"
+#include "widgets/lod_proxy.h"
 
 namespace headscan::studio {
 
@@ -115,6 +121,10 @@ vtkSmartPointer<vtkActor> actorFor(vtkSmartPointer<vtkPolyData> poly, bool smoot
   }
   mapper->SetColorModeToDirectScalars();
   mapper->SetScalarVisibility(poly->GetPointData()->GetScalars() != nullptr);
+  // The data never changes under a mapper (an edit builds a new one), so a
+  // frame need not ask the pipeline whether it is up to date.
+  mapper->Update();
+  mapper->StaticOn();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   return actor;
@@ -134,8 +144,16 @@ struct View3D::Impl {
   vtkSmartPointer<vtkCallbackCommand> click;
   std::map<int, vtkSmartPointer<vtkActor>> layers;
   std::map<int, const void*> layer_geometry;  // what each layer actor was built from
+  // Level of detail: the full mapper of each layer that has a proxy, and the
+  // proxy's; the actor holds one of the two.
+  std::map<int, vtkSmartPointer<vtkMapper>> full_mappers;
+  std::map<int, vtkSmartPointer<vtkMapper>> proxy_mappers;
+  vtkSmartPointer<vtkCallbackCommand> interaction;
+  QTimer still;  // the full meshes come back when the mouse rests
   std::map<QString, vtkSmartPointer<vtkActor>> overlays;
   vtkSmartPointer<vtkActor> measure_actor;
+  vtkSmartPointer<vtkCallbackCommand> frame_start, frame_end;
+  QElapsedTimer frame_timer;
 };
 
 View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -152,6 +170,24 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
   impl_->window->AddRenderer(impl_->renderer);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   vtk_->interactor()->SetInteractorStyle(style);
+  // Orbit, pan, dolly and wheel steps start and end an interaction on the
+  // style: proxies while it lasts, full meshes once the mouse rests.
+  impl_->interaction = vtkSmartPointer<vtkCallbackCommand>::New();
+  impl_->interaction->SetClientData(this);
+  impl_->interaction->SetCallback([](vtkObject*, unsigned long event, void* client, void*) {
+    auto* self = static_cast<View3D*>(client);
+    if (event == vtkCommand::StartInteractionEvent) {
+      self->impl_->still.stop();
+      self->setInteracting(true);
+    } else {
+      self->impl_->still.start();
+    }
+  });
+  style->AddObserver(vtkCommand::StartInteractionEvent, impl_->interaction);
+  style->AddObserver(vtkCommand::EndInteractionEvent, impl_->interaction);
+  impl_->still.setSingleShot(true);
+  impl_->still.setInterval(250);
+  connect(&impl_->still, &QTimer::timeout, this, [this] { setInteracting(false); });
   impl_->picker = vtkSmartPointer<vtkCellPicker>::New();
   impl_->picker->SetTolerance(0.002);
 
@@ -174,6 +210,22 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
     self->impl_->click->SetAbortFlag(1);
   });
   vtk_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, impl_->click, 10.0f);
+
+  impl_->frame_start = vtkSmartPointer<vtkCallbackCommand>::New();
+  impl_->frame_start->SetClientData(this);
+  impl_->frame_start->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<View3D*>(client)->impl_->frame_timer.start();
+  });
+  impl_->frame_end = vtkSmartPointer<vtkCallbackCommand>::New();
+  impl_->frame_end->SetClientData(this);
+  impl_->frame_end->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* self = static_cast<View3D*>(client);
+    const qint64 ns =
+        self->impl_->frame_timer.isValid() ? self->impl_->frame_timer.nsecsElapsed() : 0;
+    emit self->frameRendered(double(ns) / 1e6);
+  });
+  impl_->window->AddObserver(vtkCommand::StartEvent, impl_->frame_start);
+  impl_->window->AddObserver(vtkCommand::EndEvent, impl_->frame_end);
 
   measure_label_ = new QLabel(vtk_);
   measure_label_->setObjectName(QStringLiteral("measureLabel"));
@@ -227,6 +279,76 @@ void View3D::removeLayerActor(int id) {
     impl_->layers.erase(it);
     impl_->layer_geometry.erase(id);
   }
+  impl_->full_mappers.erase(id);
+  impl_->proxy_mappers.erase(id);
+}
+
+void View3D::requestProxy(int id, std::shared_ptr<const TriangleMesh> mesh, bool vertex_colours) {
+  // The worker reads the immutable mesh and builds its own VTK data; only the
+  // finished poly data crosses to this thread.
+  auto* watcher = new QFutureWatcher<vtkSmartPointer<vtkPolyData>>(this);
+  const void* geometry = mesh.get();
+  connect(watcher, &QFutureWatcher<vtkSmartPointer<vtkPolyData>>::finished, this,
+          [this, watcher, id, geometry, vertex_colours] {
+            watcher->deleteLater();
+            vtkSmartPointer<vtkPolyData> poly = watcher->result();
+            auto it = impl_->layers.find(id);
+            if (!poly || it == impl_->layers.end() || impl_->layer_geometry[id] != geometry)
+              return;  // the layer changed meanwhile
+            vtkSmartPointer<vtkActor> proxy = actorFor(poly, false);
+            proxy->GetMapper()->SetScalarVisibility(
+                it->second->GetMapper()->GetScalarVisibility() && vertex_colours);
+            impl_->full_mappers[id] = it->second->GetMapper();
+            impl_->proxy_mappers[id] = proxy->GetMapper();
+            if (interacting_) it->second->SetMapper(proxy->GetMapper());
+            emit proxyReady(id);
+          });
+  watcher->setFuture(QtConcurrent::run([mesh, vertex_colours]() -> vtkSmartPointer<vtkPolyData> {
+    try {
+      const TriangleMesh proxy = makeInteractionProxy(*mesh, lodTargetTriangles());
+      return meshToPolyData(proxy, vertex_colours);
+    } catch (const std::exception&) {
+      return nullptr;  // no proxy: the full mesh is drawn while dragging too
+    }
+  }));
+}
+
+void View3D::setInteracting(bool on) {
+  if (on == interacting_) return;
+  interacting_ = on;
+  for (auto& [id, actor] : impl_->layers) {
+    auto proxy = impl_->proxy_mappers.find(id);
+    if (proxy == impl_->proxy_mappers.end()) continue;
+    actor->SetMapper(on ? proxy->second : impl_->full_mappers[id]);
+  }
+  if (!on) render();
+}
+
+bool View3D::hasProxy(int id) const {
+  return impl_->proxy_mappers.count(id) > 0;
+}
+
+std::size_t View3D::drawnTriangles() const {
+  std::size_t n = 0;
+  auto count = [&n](vtkActor* a) {
+    if (!a->GetVisibility() || !a->GetMapper()) return;
+    if (auto* poly = vtkPolyData::SafeDownCast(a->GetMapper()->GetInputDataObject(0, 0)))
+      n += static_cast<std::size_t>(poly->GetNumberOfPolys());
+  };
+  for (auto& [id, actor] : impl_->layers)
+    count(actor);
+  for (auto& [key, actor] : impl_->overlays)
+    count(actor);
+  return n;
+}
+
+void View3D::orbit(double azimuth_deg, double elevation_deg) {
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  cam->Azimuth(azimuth_deg);
+  cam->Elevation(elevation_deg);
+  cam->OrthogonalizeViewUp();
+  impl_->renderer->ResetCameraClippingRange();
+  renderNow();
 }
 
 void View3D::syncLayer(int id) {
@@ -255,6 +377,8 @@ void View3D::syncLayer(int id) {
     impl_->layers[id] = actor;
     impl_->layer_geometry[id] = geometry;
     it = impl_->layers.find(id);
+    if (l->mesh && l->mesh->faces.size() > lodThreshold())
+      requestProxy(id, l->mesh, l->use_vertex_colours);
   }
   setColour(it->second, l->colour);
   it->second->SetVisibility(l->visible);
@@ -445,12 +569,29 @@ std::optional<Vec3d> View3D::pick(int x, int y) {
 }
 
 QImage View3D::grabImage() {
+  if (render_pending_) renderNow();
   return vtk_->grabFramebuffer();
 }
 
 void View3D::render() {
+  // One frame for all the changes of one event-loop turn (a layer added, the
+  // camera fitted, a colour set): on Mesa a bust frame costs a tenth of a
+  // second, and start-up used to draw the new bust twice.
+  if (render_pending_) return;
+  render_pending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    if (render_pending_) renderNow();
+  });
+}
+
+void View3D::renderNow() {
+  render_pending_ = false;
   if (vtk_->isVisible()) impl_->window->Render();
   vtk_->update();
+}
+
+void View3D::waitForFrame() {
+  impl_->window->WaitForCompletion();
 }
 
 int View3D::actorCount() const {

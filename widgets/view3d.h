@@ -9,6 +9,7 @@
 #include <QImage>
 #include <QPointer>
 #include <QWidget>
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <optional>
@@ -71,21 +72,51 @@ class View3D : public QWidget {
 
   /// The rendered image (OpenGL framebuffer), at device pixels.
   QImage grabImage();
-  /// Renders now (tests call this before grabbing).
+  /// Asks for a frame: drawn when control returns to the event loop, once
+  /// however many changes asked for it (grabImage() draws a pending one first).
   void render();
+  /// Draws a frame now (benchmarks; grabImage() draws its own).
+  void renderNow();
+  /// Blocks until the GPU (or Mesa's rasteriser) has finished the frames
+  /// asked for so far: frame timings are wall time to here.
+  void waitForFrame();
 
   /// Number of VTK actors for layers and overlays (tests).
   int actorCount() const;
 
+  /// Level of detail. A layer mesh above lodThreshold() triangles gets a
+  /// proxy (VTK's quadric clustering, Lindstrom 2000, of about
+  /// lodTargetTriangles() triangles) built on a worker; while the camera is
+  /// being dragged the proxy is drawn, and the full mesh again once the mouse
+  /// has been still for a moment. setInteracting() is what the mouse does;
+  /// benchmarks and tests call it directly.
+  void setInteracting(bool on);
+  bool interacting() const { return interacting_; }
+  static constexpr std::size_t lodThreshold() { return 300000; }
+  static constexpr std::size_t lodTargetTriangles() { return 120000; }
+  /// Triangles the next frame draws (visible layers and overlays).
+  std::size_t drawnTriangles() const;
+  /// Whether layer `id` has its interaction proxy yet.
+  bool hasProxy(int id) const;
+  /// Turns the camera round the focal point by the given angles (degrees)
+  /// and draws the frame now, as an orbit drag does.
+  void orbit(double azimuth_deg, double elevation_deg = 0.0);
+
  signals:
   void measured(double distance, const QString& text);
   void pointPicked(const Vec3d& p);
+  /// After every frame VTK drew (paint, interaction or render()), with the
+  /// time the render took; start-up timing and the frame-time bench use it.
+  void frameRendered(double milliseconds);
+  /// Layer `id`'s interaction proxy is ready (see setInteracting).
+  void proxyReady(int id);
 
  private:
   struct Impl;
   void syncLayer(int id);
   void removeLayerActor(int id);
   void updateMeasureLabel();
+  void requestProxy(int id, std::shared_ptr<const TriangleMesh> mesh, bool vertex_colours);
 
   std::unique_ptr<Impl> impl_;
   QVTKOpenGLNativeWidget* vtk_ = nullptr;
@@ -94,6 +125,8 @@ class View3D : public QWidget {
   bool measuring_ = false;
   bool picking_ = false;
   bool first_fit_done_ = false;
+  bool interacting_ = false;
+  bool render_pending_ = false;
   QString units_ = QStringLiteral("m");
   std::vector<Vec3d> measure_points_;
 };

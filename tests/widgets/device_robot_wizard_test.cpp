@@ -64,14 +64,14 @@ class DeviceRobotWizardTest : public QObject {
     QTableWidget* t = w->listPage()->table();
     for (int r = 3; r < t->rowCount(); ++r)
       t->item(r, 0)->setCheckState(Qt::Unchecked);
-    test::saveScreenshot(w, QStringLiteral("device-check-1-list-en"));
+    test::saveScreenshot(w, QStringLiteral("device-check-1-list"));
     w->next();
     QVERIFY(test::waitIdle(w->testPage()->tasks(), 300000));
     QVERIFY2(w->testPage()->passed(0), qPrintable(log_.lines().join(QLatin1Char('\n'))));
     QVERIFY(w->testPage()->passed(1));
     QVERIFY(w->testPage()->passed(2));
     QVERIFY(w->testPage()->table()->item(0, 2)->text().contains(QStringLiteral("512")));
-    test::saveScreenshot(w, QStringLiteral("device-check-2-tests-en"));
+    test::saveScreenshot(w, QStringLiteral("device-check-2-tests"));
     w->accept();
     QCOMPARE(settings_->depthDevice(), QStringLiteral("sim-kinect2"));
   }
@@ -90,7 +90,7 @@ class DeviceRobotWizardTest : public QObject {
     w->setupPage()->leftRpm()->setValue(17);  // inner faster than outer
     QVERIFY(!w->setupPage()->isComplete());
     w->setupPage()->leftRpm()->setValue(13);
-    test::saveScreenshot(w, QStringLiteral("robot-loop-1-setup-en"));
+    test::saveScreenshot(w, QStringLiteral("robot-loop-1-setup"));
     w->next();
     auto* run = w->runPage();
     run->start();
@@ -101,16 +101,31 @@ class DeviceRobotWizardTest : public QObject {
     QVERIFY(!run->loopClosed());
     QVERIFY(run->plot()->pointCount(1) > 10);
     QVERIFY(run->plot()->pointCount(2) > 10);
-    test::saveScreenshot(w, QStringLiteral("robot-loop-2-running-en"));
+    test::saveScreenshot(w, QStringLiteral("robot-loop-2-running"));
     run->advance(200.0);  // to the end: a little more than one loop
     QVERIFY2(run->loopClosed(), qPrintable(QString::number(run->gap())));
-    test::saveScreenshot(w, QStringLiteral("robot-loop-3-closed-en"));
+    test::saveScreenshot(w, QStringLiteral("robot-loop-3-closed"));
     run->emergencyStop();
     QVERIFY(run->emergency());
     const double t = run->time();
     run->start();  // refused after an emergency stop
     run->advance(5.0);
     QCOMPARE(run->time(), t);
+  }
+
+  void screenshotsInFrenchAndChinese() {
+    test::saveWizardInLanguages(
+        [&] {
+          return createWizard(QStringLiteral("device-check"), {&doc_, settings_.get(), &log_},
+                              nullptr);
+        },
+        QStringLiteral("device-check"), 1);
+    test::saveWizardInLanguages(
+        [&] {
+          return createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_},
+                              nullptr);
+        },
+        QStringLiteral("robot-loop"), 1);
   }
 };
 

@@ -108,7 +108,7 @@ class HausdorffWizardTest : public QObject {
     pick->referenceCombo()->setCurrentIndex(pick->referenceCombo()->findData(b));
     QCOMPARE(pick->unitsCombo()->currentData().toDouble(), 1000.0);  // metres, from the layer
     QVERIFY(pick->isComplete());
-    test::saveScreenshot(w, QStringLiteral("hausdorff-1-pick-en"));
+    test::saveScreenshot(w, QStringLiteral("hausdorff-1-pick"));
     w->next();
     QCOMPARE(w->currentId(), int(HausdorffWizard::AlignPage));
     w->alignPage()->setMode(HausdorffAlignPage::None);
@@ -142,7 +142,7 @@ class HausdorffWizardTest : public QObject {
     QCOMPARE(cell(t, 0, 3), r3(j["a_to_b"]["mm"]["mean"].get<double>()));
     QCOMPARE(cell(t, 0, 4), r3(j["a_to_b"]["mm"]["rms"].get<double>()));
     QCOMPARE(cell(t, 1, 2), r3(j["b_to_a"]["mm"]["max"].get<double>()));
-    test::saveScreenshot(w, QStringLiteral("hausdorff-3-result-spheres-en"));
+    test::saveScreenshot(w, QStringLiteral("hausdorff-3-result-spheres"));
     w->reject();
   }
 
@@ -174,7 +174,7 @@ class HausdorffWizardTest : public QObject {
     // The motion is recovered: its inverse rotation within a small angle.
     QVERIFY2(std::abs(st.alignment->transform.angle() - 0.35) < 0.01,
              qPrintable(QString::number(st.alignment->transform.angle())));
-    test::saveScreenshot(w, QStringLiteral("hausdorff-2-align-en"));
+    test::saveScreenshot(w, QStringLiteral("hausdorff-2-align"));
     w->next();
     auto* result = w->resultPage();
     QVERIFY(test::waitIdle(result->tasks()));
@@ -204,17 +204,7 @@ class HausdorffWizardTest : public QObject {
     QCOMPARE(o.value(QStringLiteral("hausdorff_mm")).toDouble(), direct.hausdorff * k);
     QVERIFY(result->exportReport(scratch_ + QStringLiteral("/report.csv")));
     QVERIFY(!result->exportReport(scratch_ + QStringLiteral("/no/such/dir/report.csv")));
-    test::saveScreenshot(w, QStringLiteral("hausdorff-3-result-en"));
-
-    installLanguage(QStringLiteral("fr"));
-    {
-      std::unique_ptr<QWizard> fr(createWizard(QStringLiteral("hausdorff"), context(), nullptr));
-      fr->resize(1280, 800);
-      fr->show();
-      QVERIFY(QTest::qWaitForWindowExposed(fr.get()));
-      test::saveScreenshot(fr.get(), QStringLiteral("hausdorff-1-pick-fr"));
-    }
-    installLanguage(QStringLiteral("en"));
+    test::saveScreenshot(w, QStringLiteral("hausdorff-3-result"));
 
     const int before = doc_.count();
     w->accept();
@@ -242,6 +232,12 @@ class HausdorffWizardTest : public QObject {
     w->reject();
     QCOMPARE(doc_.count(), layers);
     QCOMPARE(doc_.undoStack()->count(), commands);
+  }
+
+  void screenshotsInFrenchAndChinese() {
+    test::saveWizardInLanguages(
+        [&] { return createWizard(QStringLiteral("hausdorff"), context(), nullptr); },
+        QStringLiteral("hausdorff"), 2);
   }
 };
 

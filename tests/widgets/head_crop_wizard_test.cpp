@@ -49,7 +49,7 @@ class HeadCropWizardTest : public QObject {
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
     w->sourcePage()->setSeated(true);
-    test::saveScreenshot(w, QStringLiteral("head-crop-1-source-en"));
+    test::saveScreenshot(w, QStringLiteral("head-crop-1-source"));
     w->next();  // starts the automatic selection; the page moves on when it is done
     QVERIFY(test::waitIdle(w->sourcePage()->tasks()));
     QVERIFY2(w->state().automatic.has_value(), qPrintable(log_.lines().join(QLatin1Char('\n'))));
@@ -61,7 +61,7 @@ class HeadCropWizardTest : public QObject {
     QVERIFY(automatic && !automatic->empty());
     const std::size_t fullFaces = doc_.at(0).mesh->faces.size();
     QVERIFY(automatic->faces.size() < fullFaces);  // the prism cut something off
-    test::saveScreenshot(w, QStringLiteral("head-crop-2-edit-en"));
+    test::saveScreenshot(w, QStringLiteral("head-crop-2-edit"));
 
     // Raise the crown plane by 60 mm: the prism's bottom rises with it, less is kept.
     edit->planeHeight()->setValue(60.0);
@@ -72,7 +72,7 @@ class HeadCropWizardTest : public QObject {
     QVERIFY2(moved->faces.size() < automatic->faces.size(),
              qPrintable(
                  QStringLiteral("%1 vs %2").arg(moved->faces.size()).arg(automatic->faces.size())));
-    test::saveScreenshot(w, QStringLiteral("head-crop-3-moved-en"));
+    test::saveScreenshot(w, QStringLiteral("head-crop-3-moved"));
 
     w->edits()->undo();
     QCOMPARE(edit->planeHeight()->value(), 0.0);
@@ -97,6 +97,15 @@ class HeadCropWizardTest : public QObject {
     QCOMPARE(doc_.at(doc_.count() - 1).mesh->faces.size(), automatic->faces.size());
     doc_.undoStack()->undo();
     QCOMPARE(doc_.count(), before);
+  }
+
+  void screenshotsInFrenchAndChinese() {
+    test::saveWizardInLanguages(
+        [&] {
+          return createWizard(QStringLiteral("head-crop"), {&doc_, settings_.get(), &log_},
+                              nullptr);
+        },
+        QStringLiteral("head-crop"), 1);
   }
 };
 

@@ -49,20 +49,20 @@ class LiveScanWizardTest : public QObject {
     std::unique_ptr<QWizard> holder;
     LiveScanWizard* w = open(holder, 36);
     QVERIFY(QTest::qWaitForWindowExposed(w));
-    test::saveScreenshot(w, QStringLiteral("live-scan-1-setup-en"));
+    test::saveScreenshot(w, QStringLiteral("live-scan-1-setup"));
     w->next();
     auto* run = w->runPage();
     QVERIFY(!run->isComplete());
     QVERIFY(run->start());
     QTRY_VERIFY_WITH_TIMEOUT(run->framesShown() > 0, 120000);
-    test::saveScreenshot(w, QStringLiteral("live-scan-2-running-en"));
+    test::saveScreenshot(w, QStringLiteral("live-scan-2-running"));
     QVERIFY(test::waitIdle(run->tasks(), 600000));
     QVERIFY2(run->isComplete(), qPrintable(log_.lines().join(QLatin1Char('\n'))));
     QVERIFY(w->mesh && w->mesh->faces.size() > 1000);
     // The bust stands on the scene's support: the mesh's extent is a head's, not a room's.
     const Vec3d size = w->mesh->bounds().size();
     QVERIFY2(size.maxCoeff() < 0.6, qPrintable(QString::number(size.maxCoeff())));
-    test::saveScreenshot(w, QStringLiteral("live-scan-3-done-en"));
+    test::saveScreenshot(w, QStringLiteral("live-scan-3-done"));
     const int before = doc_.count();
     w->accept();
     QCOMPARE(doc_.count(), before + 1);
@@ -90,6 +90,15 @@ class LiveScanWizardTest : public QObject {
     QVERIFY(!w->mesh);
     w->reject();
     QCOMPARE(doc_.count(), layers);
+  }
+
+  void screenshotsInFrenchAndChinese() {
+    test::saveWizardInLanguages(
+        [&] {
+          return createWizard(QStringLiteral("live-scan"), {&doc_, settings_.get(), &log_},
+                              nullptr);
+        },
+        QStringLiteral("live-scan"), 1);
   }
 };
 

@@ -8,6 +8,7 @@
 #include <QDragEnterEvent>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFontDatabase>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QSet>
@@ -255,20 +256,18 @@ class MainWindowTest : public QObject {
     QVERIFY(test::waitIdle(w_->tasks(), 10000));
     QCOMPARE(cancelled.count(), 1);
     // The procedural bust, cancelled at once: nothing is added.
-    if (w_->action(QStringLiteral("bust"))->isEnabled()) {
-      QVERIFY(w_->addProceduralBust());
-      w_->tasks()->cancel();
-      QVERIFY(test::waitIdle(w_->tasks()));
-      QCOMPARE(cancelled.count(), 2);
-    }
+    QVERIFY(w_->action(QStringLiteral("bust"))->isEnabled());
+    QVERIFY(w_->addProceduralBust());
+    w_->tasks()->cancel();
+    QVERIFY(test::waitIdle(w_->tasks()));
+    QCOMPARE(cancelled.count(), 2);
     QCOMPARE(doc()->count(), layers);
     QCOMPARE(doc()->undoStack()->count(), commands);
     QVERIFY(w_->log()->lines().last().contains(QStringLiteral("unchanged")));
   }
 
   void buildsTheProceduralBust() {
-    if (!w_->action(QStringLiteral("bust"))->isEnabled())
-      QSKIP("engine/subject is not in this build");
+    QVERIFY(w_->action(QStringLiteral("bust"))->isEnabled());
     QElapsedTimer timer;
     timer.start();
     QVERIFY(w_->addProceduralBust());
@@ -349,29 +348,29 @@ class MainWindowTest : public QObject {
     QVERIFY(checked);
   }
 
-  void screenshotsInEnglishAndFrench() {
-    w_->resize(1920, 1080);
-    QTest::qWait(200);
+  void screenshotsInEnglishFrenchAndChinese() {
     w_->view()->resetCamera();
-    const QImage en = test::saveScreenshot(w_.get(), QStringLiteral("main-window-1920x1080-en"));
-    QCOMPARE(en.size(), w_->size() * w_->devicePixelRatio());
-    w_->resize(1280, 800);
-    QTest::qWait(200);
-    test::saveScreenshot(w_.get(), QStringLiteral("main-window-1280x800-en"));
+    const QImage en = test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
+    QCOMPARE(en.size(), QSize(1280, 800) * w_->devicePixelRatio());
 
     w_->action(QStringLiteral("language-fr"))->trigger();
     QCOMPARE(installedLanguage(), QStringLiteral("fr"));
     QCOMPARE(w_->action(QStringLiteral("open"))->text(), QStringLiteral("&Ouvrir\u2026"));
     QCOMPARE(w_->settings()->language(), QStringLiteral("fr"));
-    test::saveScreenshot(w_.get(), QStringLiteral("main-window-1280x800-fr"));
-    w_->resize(1920, 1080);
-    QTest::qWait(200);
-    test::saveScreenshot(w_.get(), QStringLiteral("main-window-1920x1080-fr"));
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
+
     w_->action(QStringLiteral("language-zh_CN"))->trigger();
     QCOMPARE(installedLanguage(), QStringLiteral("zh_CN"));
     QVERIFY(w_->action(QStringLiteral("open"))->text() != QStringLiteral("&Open\u2026"));
+    // The Chinese menus are drawn with a font that has the characters, not
+    // as boxes (scripts/install-deps installs one).
+    QVERIFY2(!QFontDatabase().families(QFontDatabase::SimplifiedChinese).isEmpty(),
+             "no font with Simplified Chinese glyphs: run scripts/install-deps");
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
+
     w_->action(QStringLiteral("language-en"))->trigger();
     QCOMPARE(w_->action(QStringLiteral("open"))->text(), QStringLiteral("&Open\u2026"));
+    w_->resize(1920, 1080);
   }
 };
 

@@ -66,7 +66,7 @@ class ScaleWizardTest : public QObject {
     QCOMPARE(setup->modeCombo()->currentData().toInt(), int(ScaleMode::Fit));
     QVERIFY(setup->isComplete());
     QVERIFY(setup->sizeLabel()->text().contains(QStringLiteral("mm")));
-    test::saveScreenshot(w, QStringLiteral("scale-1-setup-en"));
+    test::saveScreenshot(w, QStringLiteral("scale-1-setup"));
     w->next();
     auto* out = w->exportPage();
     const QString stl = scratch_ + QStringLiteral("/bust.stl");
@@ -85,7 +85,7 @@ class ScaleWizardTest : public QObject {
     QVERIFY(back.bounds().min.z() > -1e-3);        // on the bed
     QVERIFY(computeMeshStats(back).watertight);
     QVERIFY(out->resultLabel()->text().contains(QStringLiteral("fits")));
-    test::saveScreenshot(w, QStringLiteral("scale-2-export-en"));
+    test::saveScreenshot(w, QStringLiteral("scale-2-export"));
     const int before = doc_.count();
     w->accept();
     QCOMPARE(doc_.count(), before + 1);
@@ -105,14 +105,15 @@ class ScaleWizardTest : public QObject {
     setup->heightSpin()->setValue(2000);
     QVERIFY(!setup->isComplete());
     QVERIFY(setup->sizeLabel()->text().contains(QStringLiteral("Too large")));
-    installLanguage(QStringLiteral("fr"));
-    {
-      std::unique_ptr<QWizard> fr;
-      ScaleWizard* f = open(fr);
-      QVERIFY(QTest::qWaitForWindowExposed(f));
-      test::saveScreenshot(f, QStringLiteral("scale-1-setup-fr"));
-    }
-    installLanguage(QStringLiteral("en"));
+  }
+
+  void screenshotsInFrenchAndChinese() {
+    test::saveWizardInLanguages(
+        [&] {
+          return createWizard(QStringLiteral("scale-to-printer"), {&doc_, settings_.get(), &log_},
+                              nullptr);
+        },
+        QStringLiteral("scale"), 2);
   }
 };
 

@@ -2,26 +2,12 @@
 
 #include <QWizard>
 
-#include "widgets/studio_features.h"
-
-#ifdef HEADSCAN_STUDIO_HAUSDORFF
-#include "widgets/wizards/hausdorff_wizard.h"
-#endif
-#ifdef HEADSCAN_STUDIO_HEAD_CROP
-#include "widgets/wizards/head_crop_wizard.h"
-#endif
-#ifdef HEADSCAN_STUDIO_SCALE
-#include "widgets/wizards/scale_wizard.h"
-#endif
-#ifdef HEADSCAN_STUDIO_DEVICE_CHECK
 #include "widgets/wizards/device_check_wizard.h"
-#endif
-#ifdef HEADSCAN_STUDIO_ROBOT_LOOP
-#include "widgets/wizards/robot_loop_wizard.h"
-#endif
-#ifdef HEADSCAN_STUDIO_LIVE_SCAN
+#include "widgets/wizards/hausdorff_wizard.h"
+#include "widgets/wizards/head_crop_wizard.h"
 #include "widgets/wizards/live_scan_wizard.h"
-#endif
+#include "widgets/wizards/robot_loop_wizard.h"
+#include "widgets/wizards/scale_wizard.h"
 
 namespace headscan::studio {
 
@@ -31,52 +17,20 @@ QStringList wizardNames() {
           QStringLiteral("scale-to-printer"), QStringLiteral("hausdorff")};
 }
 
-bool wizardAvailable(const QString& name) {
-#ifdef HEADSCAN_STUDIO_HAUSDORFF
-  if (name == QLatin1String("hausdorff")) return true;
-#endif
-#ifdef HEADSCAN_STUDIO_HEAD_CROP
-  if (name == QLatin1String("head-crop")) return true;
-#endif
-#ifdef HEADSCAN_STUDIO_SCALE
-  if (name == QLatin1String("scale-to-printer")) return true;
-#endif
-#ifdef HEADSCAN_STUDIO_DEVICE_CHECK
-  if (name == QLatin1String("device-check")) return true;
-#endif
-#ifdef HEADSCAN_STUDIO_ROBOT_LOOP
-  if (name == QLatin1String("robot-loop")) return true;
-#endif
-#ifdef HEADSCAN_STUDIO_LIVE_SCAN
-  if (name == QLatin1String("live-scan")) return true;
-#endif
-  (void)name;
-  return false;
-}
-
 QWizard* createWizard(const QString& name, const StudioContext& context, QWidget* parent) {
   QWizard* w = nullptr;
-#ifdef HEADSCAN_STUDIO_HAUSDORFF
-  if (name == QLatin1String("hausdorff")) w = new HausdorffWizard(context, parent);
-#endif
-#ifdef HEADSCAN_STUDIO_HEAD_CROP
-  if (name == QLatin1String("head-crop")) w = new HeadCropWizard(context, parent);
-#endif
-#ifdef HEADSCAN_STUDIO_SCALE
-  if (name == QLatin1String("scale-to-printer")) w = new ScaleWizard(context, parent);
-#endif
-#ifdef HEADSCAN_STUDIO_DEVICE_CHECK
-  if (name == QLatin1String("device-check")) w = new DeviceCheckWizard(context, parent);
-#endif
-#ifdef HEADSCAN_STUDIO_ROBOT_LOOP
-  if (name == QLatin1String("robot-loop")) w = new RobotLoopWizard(context, parent);
-#endif
-#ifdef HEADSCAN_STUDIO_LIVE_SCAN
-  if (name == QLatin1String("live-scan")) w = new LiveScanWizard(context, parent);
-#endif
-  (void)name;
-  (void)context;
-  (void)parent;
+  if (name == QLatin1String("hausdorff"))
+    w = new HausdorffWizard(context, parent);
+  else if (name == QLatin1String("head-crop"))
+    w = new HeadCropWizard(context, parent);
+  else if (name == QLatin1String("scale-to-printer"))
+    w = new ScaleWizard(context, parent);
+  else if (name == QLatin1String("device-check"))
+    w = new DeviceCheckWizard(context, parent);
+  else if (name == QLatin1String("robot-loop"))
+    w = new RobotLoopWizard(context, parent);
+  else if (name == QLatin1String("live-scan"))
+    w = new LiveScanWizard(context, parent);
   if (w) translateWizardButtons(w);
   return w;
 }

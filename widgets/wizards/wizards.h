@@ -1,7 +1,7 @@
 #pragma once
 // The wizards the studio offers, by name: "device-check", "robot-loop",
 // "live-scan", "head-crop", "scale-to-printer", "hausdorff". Each drives one
-// engine stage and is built only when that stage is (widgets/CMakeLists.txt).
+// engine stage (or the devices) and is built lazily, when first asked for.
 
 #include <QString>
 #include <QStringList>
@@ -14,8 +14,7 @@ class QWizard;
 namespace headscan::studio {
 
 QStringList wizardNames();
-bool wizardAvailable(const QString& name);
-/// A new wizard working on `context`, or nullptr when this build lacks it.
+/// A new wizard working on `context`, or nullptr for a name not in wizardNames().
 QWizard* createWizard(const QString& name, const StudioContext& context, QWidget* parent);
 
 /// Sets the translated texts of QWizard's buttons (Qt's own translations
