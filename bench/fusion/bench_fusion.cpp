@@ -81,7 +81,8 @@ double median(std::vector<double> v) {
 void evaluate(Row& row, const Session& s, const std::map<int, Pose>& poses,
               const TriangleMesh& mesh, const fusion::VolumeParams& volume) {
   row.ate_mm = 1000 * fusion::absoluteTrajectoryRmse(poses, s, true);
-  row.ate_unaligned_mm = 1000 * fusion::absoluteTrajectoryRmse(poses, s, false);
+  // A TUM sequence's world is the motion capture's, not ours: unaligned means nothing.
+  if (!s.isTum()) row.ate_unaligned_mm = 1000 * fusion::absoluteTrajectoryRmse(poses, s, false);
   if (!fs::is_regular_file(s.groundTruthSubjectMesh()) || mesh.empty()) return;
   try {
     // Read once per session: every row of a session compares with the same meshes.
