@@ -14,6 +14,7 @@
 #include "engine/core/error.h"
 #include "engine/io/mesh_io.h"
 #include "engine/io/mesh_stats.h"
+#include "engine/print/export_3mf.h"
 #include "engine/print/printable.h"
 #include "engine/print/printer_profile.h"
 #include "engine/print/slicer.h"
@@ -64,7 +65,7 @@ class PreparePrintVerb : public Verb {
         ->default_val(256);
     command.add_option("--session", session_,
                        "Session (for --paper-scale's camera loop, and to record the step)");
-    command.add_option("--out", out_, "STL file to write (millimetres)")->required();
+    command.add_option("--out", out_, "STL (or .3mf) file to write (millimetres)")->required();
     command.add_option("--slice", gcode_, "Also slice with PrusaSlicer into this G-code file");
     command.add_flag("--no-supports", noSupports_, "Slice without supports");
     command.add_option("--layer-height", layer_,
@@ -139,7 +140,10 @@ class PreparePrintVerb : public Verb {
     MeshWriteOptions w;
     w.scale = 1000.0;
     w.comment = "headscan bust, mm";
-    writeMesh(out_, out, w);
+    if (std::filesystem::path(out_).extension() == ".3mf")
+      write3mf(out_, out, w.scale);
+    else
+      writeMesh(out_, out, w);
     nlohmann::json r = {{"stl", std::filesystem::absolute(out_).string()},
                         {"printer", printer.id},
                         {"scale_mode", toString(sp.mode)},

@@ -2,6 +2,7 @@
 # slice (PrusaSlicer's command line) and send to the printer host (libcurl).
 headscan_engine_stage(print
   SOURCES
+    export_3mf.cpp
     printable.cpp
     printer_profile.cpp
     process.cpp

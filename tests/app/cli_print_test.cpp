@@ -167,3 +167,34 @@ TEST(CliPrint, BadArgumentsAreClear) {
 
 }  // namespace
 }  // namespace headscan
+
+namespace headscan {
+namespace {
+
+TEST(CliPrint, PreparePrintWrites3mfWhenAsked) {
+  const Fixture& f = fixture();
+  const auto bust = f.dir / "bust.ply";
+  auto r = test::runCli("select " + q(f.scene) + " --session " + q(f.session) +
+                        " --mode table -q --out " + q(bust));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto out = f.dir / "bust.3mf";
+  r = test::runCli("prepare-print " + q(bust) +
+                   " --printer prusa-mk4 --height 40 --resolution 96 -q --json --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), std::string("PK\x03\x04", 4));  // a ZIP (OPC package)
+  FILE* p = ::popen(("prusa-slicer --info " + q(out) + " 2>&1").c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string info;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p))
+    info += buf;
+  ::pclose(p);
+  EXPECT_NE(info.find("manifold = yes"), std::string::npos) << info;
+  EXPECT_NE(info.find("number_of_parts =  1"), std::string::npos) << info;
+}
+
+}  // namespace
+}  // namespace headscan
