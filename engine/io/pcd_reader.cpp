@@ -100,6 +100,29 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
       if (w.size() != 2) throw InputError(file, "bad DATA line " + shown(line));
       h.data = std::string(w[1]);
       h.bodyOffset = pos;
+      // PCL's readHeader goes on reading lines after DATA while they are
+      // empty, comments or header keywords (it stops at the first other
+      // line), so a body starting with "POINTS..." rewrites the header PCL
+      // uses after ours was checked (fuzz_pcd: a 1e18-byte allocation).
+      for (std::size_t at = pos; at < bytes.size();) {
+        const std::size_t nl = bytes.find('\n', at);
+        const std::string_view next(bytes.data() + at,
+                                    (nl == std::string::npos ? bytes.size() : nl) - at);
+        std::size_t i = 0;
+        while (i < next.size() && (next[i] == ' ' || next[i] == '\t' || next[i] == '\r'))
+          ++i;
+        const std::string_view tok = next.substr(i);
+        if (tok.empty() || tok.front() == '#') {
+          if (nl == std::string::npos) break;
+          at = nl + 1;
+          continue;
+        }
+        for (const char* key : {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH",
+                                "HEIGHT", "VIEWPOINT", "POINTS", "DATA"})
+          if (tok.starts_with(key))
+            throw InputError(file, "a header keyword " + shown(key) + " after the DATA line");
+        break;
+      }
       break;
     } else if (w[0] == "VIEWPOINT") {
       // tx ty tz qw qx qy qz

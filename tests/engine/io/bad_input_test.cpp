@@ -241,6 +241,12 @@ TEST_F(BadInputTest, PcdFieldsPclWouldMisreadAreRefused) {
                        "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 nan\nPOINTS 2\nDATA ascii\n"
                        "1 2 3\n4 5 6\n");
   expectInputError([&] { readPointCloud(vp); }, vp, "bad VIEWPOINT line");
+  // A body that starts with a header keyword: PCL's header reader would
+  // take it for one (fuzz_pcd: a 1e18-byte allocation inside PCL).
+  const auto again = file("again.pcd",
+                          "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                          "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n# c\n\nPOINTSnan n8\n1 2 3\n");
+  expectInputError([&] { readPointCloud(again); }, again, "'POINTS' after the DATA line");
   // The same header with consistent fields reads.
   EXPECT_EQ(readPointCloud(pcd("good.pcd", "x y z", "4 4 8", "F F F", "1 1 1", "2")).points.size(),
             2u);
