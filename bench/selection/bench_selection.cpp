@@ -11,6 +11,7 @@
 //   bench_selection [--frames 300] [--voxel 0.002] [--size M] [--tolerance-mm 5]
 //                   [--scenes table,seated] [--subjects bust,max-planck,...]
 //                   [--pose-weights W] [--work DIR] [--reuse yes] [--align no]
+//                   [--offset-head M]
 //
 // --reuse yes keeps the sessions and reconstructions already in DIR and
 // redoes only the selection and the score.
@@ -59,8 +60,8 @@ bool cli(const std::string& args, const fs::path& json) {
   // HEADSCAN_CLI: another build of the executable (a copy that a rebuild
   // during a long run does not replace).
   const char* exe = std::getenv("HEADSCAN_CLI");
-  const std::string cmd = std::string(exe ? exe : HEADSCAN_BENCH_CLI) + " " + args + " --json > " + q(json) +
-                          " 2> " + q(fs::path(json).replace_extension(".err"));
+  const std::string cmd = std::string(exe ? exe : HEADSCAN_BENCH_CLI) + " " + args + " --json > " +
+                          q(json) + " 2> " + q(fs::path(json).replace_extension(".err"));
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -78,7 +79,7 @@ double seconds(std::chrono::steady_clock::time_point a) {
 int main(int argc, char** argv) {
   int frames = 300;
   bool reuse = false, align = true;
-  double voxel = 0.002, size = 0, tolMm = 5;
+  double voxel = 0.002, size = 0, tolMm = 5, offset = 0.30;
   std::string scenes = "table,seated",
               subjects = "bust,max-planck,igea,nefertiti,demosthenes,mannequin", weights;
   fs::path work = fs::path(argv[0]).parent_path() / "bench_selection_work";
@@ -88,6 +89,8 @@ int main(int argc, char** argv) {
       frames = std::atoi(v.c_str());
     else if (a == "--voxel")
       voxel = std::atof(v.c_str());
+    else if (a == "--offset-head")
+      offset = std::atof(v.c_str());
     else if (a == "--size")
       size = std::atof(v.c_str());
     else if (a == "--tolerance-mm")
@@ -145,7 +148,7 @@ int main(int argc, char** argv) {
       if ((!again &&
            (!cli(sim, dir / "simulate.json") || !cli(recArgs, dir / "reconstruct.json"))) ||
           !cli("select " + q(rec) + " --session " + q(session) + " --mode " + scene +
-                   " --world --out " + q(sel),
+                   " --world --offset-head " + std::to_string(offset) + " --out " + q(sel),
                dir / "select.json")) {
         std::printf("| %s | %s | failed (see %s) |\n", scene.c_str(), subject.c_str(), dir.c_str());
         ++failures;
@@ -159,7 +162,7 @@ int main(int argc, char** argv) {
         const TriangleMesh selMesh = readMesh(sel);
         const AxisBox b = gt.bounds();
         const double tol = tolMm / 1000;
-        const double cut = scene == "table" ? b.min.z() + 0.015 + tol : b.max.z() - 0.30 + tol;
+        const double cut = scene == "table" ? b.min.z() + 0.015 + tol : b.max.z() - offset + tol;
         SelectionScoreParams sp;
         sp.tolerance_m = tol;
         sp.align = align;
