@@ -99,7 +99,7 @@
     </message>
     <message>
         <source>USB could not be enumerated (%1); only the simulated devices are offered.</source>
-        <translation>Impossible d'énumérer l'USB (%1) ; seuls les appareils simulés sont proposés.</translation>
+        <translation>Impossible d&apos;énumérer l&apos;USB (%1) ; seuls les appareils simulés sont proposés.</translation>
     </message>
     <message>
         <source>%1 USB devices found, %2 of them known to headscan.</source>
@@ -130,7 +130,7 @@
     </message>
     <message>
         <source>Device test failed: %1</source>
-        <translation>Échec du test de l'appareil : %1</translation>
+        <translation>Échec du test de l&apos;appareil : %1</translation>
     </message>
     <message>
         <source>testing…</source>
@@ -146,7 +146,7 @@
     </message>
     <message>
         <source>no depth frame arrived</source>
-        <translation>aucune image de profondeur n'est arrivée</translation>
+        <translation>aucune image de profondeur n&apos;est arrivée</translation>
     </message>
     <message>
         <source>%1 IMU samples at %2 Hz, |g| = %3 m/s², field %4 µT</source>
@@ -154,7 +154,7 @@
     </message>
     <message>
         <source>the sensor sent no samples</source>
-        <translation>le capteur n'a envoyé aucun échantillon</translation>
+        <translation>le capteur n&apos;a envoyé aucun échantillon</translation>
     </message>
     <message>
         <source>encoders answer: %1 / %2 ticks over %3 s; circle of %4 m at %5 / %6 rpm</source>
@@ -162,11 +162,11 @@
     </message>
     <message>
         <source>the robot did not answer</source>
-        <translation>le robot n'a pas répondu</translation>
+        <translation>le robot n&apos;a pas répondu</translation>
     </message>
     <message>
         <source>found on USB; this build has no live driver for it yet, so it cannot be streamed (use the simulated devices)</source>
-        <translation>trouvé sur l'USB ; cette version n'a pas encore de pilote pour lui, il ne peut donc pas diffuser (utilisez les appareils simulés)</translation>
+        <translation>trouvé sur l&apos;USB ; cette version n&apos;a pas encore de pilote pour lui, il ne peut donc pas diffuser (utilisez les appareils simulés)</translation>
     </message>
     <message>
         <source>passed</source>
@@ -267,7 +267,7 @@
     </message>
     <message>
         <source>For a reference in other units or a print of another size</source>
-        <translation>Pour une référence dans d'autres unités ou une impression d'une autre taille</translation>
+        <translation>Pour une référence dans d&apos;autres unités ou une impression d&apos;une autre taille</translation>
     </message>
     <message>
         <source>Refine point pairs with ICP</source>
@@ -295,7 +295,7 @@
     </message>
     <message>
         <source>Alignment failed: %1</source>
-        <translation>Échec de l'alignement : %1</translation>
+        <translation>Échec de l&apos;alignement : %1</translation>
     </message>
     <message>
         <source>Alignment cancelled.</source>
@@ -379,7 +379,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Coordonnées en :</translation>
     </message>
     <message>
-        <source>Sampling (as MeshLab's Hausdorff filter)</source>
+        <source>Sampling (as MeshLab&apos;s Hausdorff filter)</source>
         <translation>Échantillonnage (comme le filtre Hausdorff de MeshLab)</translation>
     </message>
     <message>
@@ -412,7 +412,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Number of samples:</source>
-        <translation>Nombre d'échantillons :</translation>
+        <translation>Nombre d&apos;échantillons :</translation>
     </message>
     <message>
         <source>Open reference</source>
@@ -506,7 +506,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Hausdorff</translation>
     </message>
     <message>
-        <source>%1% of A's diagonal</source>
+        <source>%1% of A&apos;s diagonal</source>
         <translation>%1 % de la diagonale de A</translation>
     </message>
     <message>
@@ -707,7 +707,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Sélection trouvée (%1 points support).</translation>
     </message>
     <message>
-        <source>Assumed camera height above the mesh's top:</source>
+        <source>Assumed camera height above the mesh&apos;s top:</source>
         <translation>Hauteur supposée de la caméra au-dessus du haut du maillage :</translation>
     </message>
 </context>
@@ -776,7 +776,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Left: the depth image. Right: the model as fused so far, seen from the camera.</source>
-        <translation>À gauche : l'image de profondeur. À droite : le modèle fusionné jusqu'ici, vu de la caméra.</translation>
+        <translation>À gauche : l&apos;image de profondeur. À droite : le modèle fusionné jusqu&apos;ici, vu de la caméra.</translation>
     </message>
     <message>
         <source>Depth</source>
@@ -800,7 +800,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Scan cancelled; nothing kept.</source>
-        <translation>Numérisation annulée ; rien n'est conservé.</translation>
+        <translation>Numérisation annulée ; rien n&apos;est conservé.</translation>
     </message>
     <message>
         <source>Press Start.</source>
@@ -812,7 +812,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Done: %1 frames fused, mesh of %2 triangles. Finish adds it to the document.</source>
-        <translation>Terminé : %1 images fusionnées, maillage de %2 triangles. Terminer l'ajoute au document.</translation>
+        <translation>Terminé : %1 images fusionnées, maillage de %2 triangles. Terminer l&apos;ajoute au document.</translation>
     </message>
     <message>
         <source>Tracking: good</source>
@@ -980,7 +980,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Save Screens&amp;hot…</source>
-        <translation>Enregistrer une capture d'écra&amp;n…</translation>
+        <translation>Enregistrer une capture d&apos;écra&amp;n…</translation>
     </message>
     <message>
         <source>Save the 3D view as a PNG image</source>
@@ -1039,7 +1039,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <source>Look from the subject's left (Ctrl+2)</source>
+        <source>Look from the subject&apos;s left (Ctrl+2)</source>
         <translation>Regarder depuis la gauche du sujet (Ctrl+2)</translation>
     </message>
     <message>
@@ -1047,7 +1047,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <source>Look from the subject's right (Ctrl+3)</source>
+        <source>Look from the subject&apos;s right (Ctrl+3)</source>
         <translation>Regarder depuis la droite du sujet (Ctrl+3)</translation>
     </message>
     <message>
@@ -1056,7 +1056,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Look at the back of the head (Ctrl+4)</source>
-        <translation>Regarder l'arrière de la tête (Ctrl+4)</translation>
+        <translation>Regarder l&apos;arrière de la tête (Ctrl+4)</translation>
     </message>
     <message>
         <source>&amp;Top</source>
@@ -1116,11 +1116,11 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>&amp;Scale to Printer…</source>
-        <translation>Mise à l'échelle pour l'&amp;imprimante…</translation>
+        <translation>Mise à l&apos;échelle pour l&apos;&amp;imprimante…</translation>
     </message>
     <message>
         <source>Scale, close and export the model for a printer</source>
-        <translation>Mettre à l'échelle, fermer et exporter le modèle pour une imprimante</translation>
+        <translation>Mettre à l&apos;échelle, fermer et exporter le modèle pour une imprimante</translation>
     </message>
     <message>
         <source>Hausdorff &amp;Comparison…</source>
@@ -1132,7 +1132,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>&amp;Printer Hosts…</source>
-        <translation>&amp;Hôtes d'impression…</translation>
+        <translation>&amp;Hôtes d&apos;impression…</translation>
     </message>
     <message>
         <source>&amp;About headscan studio</source>
@@ -1145,10 +1145,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>Redo (Ctrl+Shift+Z)</source>
         <translation>Rétablir (Ctrl+Maj+Z)</translation>
-    </message>
-    <message>
-        <source>%1 (not in this build)</source>
-        <translation>%1 (absent de cette version)</translation>
     </message>
     <message>
         <source>&amp;File</source>
@@ -1184,7 +1180,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Main toolbar</source>
-        <translation>Barre d'outils principale</translation>
+        <translation>Barre d&apos;outils principale</translation>
     </message>
     <message>
         <source>Layers</source>
@@ -1227,10 +1223,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Session %1 ouverte</translation>
     </message>
     <message>
-        <source>%1: sessions are not supported by this build</source>
-        <translation>%1 : cette version ne prend pas en charge les sessions</translation>
-    </message>
-    <message>
         <source>%1: not a format headscan reads (PLY, OBJ, STL, OFF, PCD)</source>
         <translation>%1 : format non lu par headscan (PLY, OBJ, STL, OFF, PCD)</translation>
     </message>
@@ -1255,20 +1247,12 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Buste procédural</translation>
     </message>
     <message>
-        <source>The procedural bust is not in this build.</source>
-        <translation>Le buste procédural est absent de cette version.</translation>
-    </message>
-    <message>
         <source>%1: the screenshot could not be written</source>
-        <translation>%1 : la capture d'écran n'a pas pu être écrite</translation>
+        <translation>%1 : la capture d&apos;écran n&apos;a pas pu être écrite</translation>
     </message>
     <message>
         <source>Screenshot saved to %1</source>
-        <translation>Capture d'écran enregistrée dans %1</translation>
-    </message>
-    <message>
-        <source>The %1 wizard is not in this build.</source>
-        <translation>L'assistant %1 est absent de cette version.</translation>
+        <translation>Capture d&apos;écran enregistrée dans %1</translation>
     </message>
     <message>
         <source>Open meshes or point clouds</source>
@@ -1284,7 +1268,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Save screenshot</source>
-        <translation>Enregistrer la capture d'écran</translation>
+        <translation>Enregistrer la capture d&apos;écran</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
@@ -1296,7 +1280,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Printer hosts</source>
-        <translation>Hôtes d'impression</translation>
+        <translation>Hôtes d&apos;impression</translation>
     </message>
     <message>
         <source>Name</source>
@@ -1348,7 +1332,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>&lt;h3&gt;headscan studio %1&lt;/h3&gt;&lt;p&gt;Scan a head with a depth camera carried round it by a robot, fuse, crop, scale to a printer and compare with a reference scan.&lt;/p&gt;&lt;p&gt;After Zhang, Han, Dong and El Saddik, &lt;i&gt;Development of an Automatic 3D Human Head Scanning-Printing System&lt;/i&gt;.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;headscan studio %1&lt;/h3&gt;&lt;p&gt;Numériser une tête avec une caméra de profondeur portée autour d'elle par un robot, fusionner, découper, mettre à l'échelle d'une imprimante et comparer à une numérisation de référence.&lt;/p&gt;&lt;p&gt;D'après Zhang, Han, Dong et El Saddik, &lt;i&gt;Development of an Automatic 3D Human Head Scanning-Printing System&lt;/i&gt;.&lt;/p&gt;</translation>
+        <translation>&lt;h3&gt;headscan studio %1&lt;/h3&gt;&lt;p&gt;Numériser une tête avec une caméra de profondeur portée autour d&apos;elle par un robot, fusionner, découper, mettre à l&apos;échelle d&apos;une imprimante et comparer à une numérisation de référence.&lt;/p&gt;&lt;p&gt;D&apos;après Zhang, Han, Dong et El Saddik, &lt;i&gt;Development of an Automatic 3D Human Head Scanning-Printing System&lt;/i&gt;.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&amp;Undo %1</source>
@@ -1365,6 +1349,10 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>There is no wizard named %1.</source>
+        <translation>Il n’y a pas d’assistant nommé %1.</translation>
     </message>
 </context>
 <context>
@@ -1484,27 +1472,27 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
 <context>
     <name>QObject</name>
     <message>
-        <source>Add layer "%1"</source>
+        <source>Add layer &quot;%1&quot;</source>
         <translation>Ajouter le calque « %1 »</translation>
     </message>
     <message>
-        <source>Delete layer "%1"</source>
+        <source>Delete layer &quot;%1&quot;</source>
         <translation>Supprimer le calque « %1 »</translation>
     </message>
     <message>
-        <source>Show "%1"</source>
+        <source>Show &quot;%1&quot;</source>
         <translation>Afficher « %1 »</translation>
     </message>
     <message>
-        <source>Hide "%1"</source>
+        <source>Hide &quot;%1&quot;</source>
         <translation>Masquer « %1 »</translation>
     </message>
     <message>
-        <source>Colour of "%1"</source>
+        <source>Colour of &quot;%1&quot;</source>
         <translation>Couleur de « %1 »</translation>
     </message>
     <message>
-        <source>Rename "%1" to "%2"</source>
+        <source>Rename &quot;%1&quot; to &quot;%2&quot;</source>
         <translation>Renommer « %1 » en « %2 »</translation>
     </message>
 </context>
@@ -1542,8 +1530,8 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Parcours de la boucle</translation>
     </message>
     <message>
-        <source>Blue: odometry from the encoders. Orange: the IMU's heading with the odometry's distance. Grey: the simulator's true path.</source>
-        <translation>Bleu : odométrie des codeurs. Orange : cap de l'IMU avec la distance de l'odométrie. Gris : trajectoire réelle du simulateur.</translation>
+        <source>Blue: odometry from the encoders. Orange: the IMU&apos;s heading with the odometry&apos;s distance. Grey: the simulator&apos;s true path.</source>
+        <translation>Bleu : odométrie des codeurs. Orange : cap de l&apos;IMU avec la distance de l&apos;odométrie. Gris : trajectoire réelle du simulateur.</translation>
     </message>
     <message>
         <source>Start</source>
@@ -1555,11 +1543,11 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>EMERGENCY STOP</source>
-        <translation>ARRÊT D'URGENCE</translation>
+        <translation>ARRÊT D&apos;URGENCE</translation>
     </message>
     <message>
         <source>The robot could not start: %1</source>
-        <translation>Le robot n'a pas pu démarrer : %1</translation>
+        <translation>Le robot n&apos;a pas pu démarrer : %1</translation>
     </message>
     <message>
         <source>Loop open</source>
@@ -1579,11 +1567,11 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>EMERGENCY STOP: motors off. Close the wizard to reset.</source>
-        <translation>ARRÊT D'URGENCE : moteurs coupés. Fermez l'assistant pour réarmer.</translation>
+        <translation>ARRÊT D&apos;URGENCE : moteurs coupés. Fermez l&apos;assistant pour réarmer.</translation>
     </message>
     <message>
         <source>Robot emergency stop at %1 s</source>
-        <translation>Arrêt d'urgence du robot à %1 s</translation>
+        <translation>Arrêt d&apos;urgence du robot à %1 s</translation>
     </message>
     <message>
         <source>true path (simulator)</source>
@@ -1595,7 +1583,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>IMU heading + odometry distance</source>
-        <translation>cap de l'IMU + distance de l'odométrie</translation>
+        <translation>cap de l&apos;IMU + distance de l&apos;odométrie</translation>
     </message>
     <message>
         <source>Loop open: %1° of 360° turned</source>
@@ -1603,7 +1591,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>t = %1 s of %2 s · IMU heading drift %3°</source>
-        <translation>t = %1 s sur %2 s · dérive du cap de l'IMU %3°</translation>
+        <translation>t = %1 s sur %2 s · dérive du cap de l&apos;IMU %3°</translation>
     </message>
     <message>
         <source>Loop closed: %1° turned, now %2 cm past the start</source>
@@ -1650,11 +1638,11 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>The outer (right) wheel must turn faster than the inner one, or the robot does not circle.</source>
-        <translation>La roue extérieure (droite) doit tourner plus vite que l'intérieure, sinon le robot ne tourne pas en rond.</translation>
+        <translation>La roue extérieure (droite) doit tourner plus vite que l&apos;intérieure, sinon le robot ne tourne pas en rond.</translation>
     </message>
     <message>
         <source>Axle track for this radius: %1 mm. One loop takes %2 s (%3 m driven); the encoders give %4 ticks per wheel turn, %5 mm of floor per tick.</source>
-        <translation>Voie de l'essieu pour ce rayon : %1 mm. Une boucle dure %2 s (%3 m parcourus) ; les codeurs donnent %4 impulsions par tour de roue, %5 mm de sol par impulsion.</translation>
+        <translation>Voie de l&apos;essieu pour ce rayon : %1 mm. Une boucle dure %2 s (%3 m parcourus) ; les codeurs donnent %4 impulsions par tour de roue, %5 mm de sol par impulsion.</translation>
     </message>
 </context>
 <context>
@@ -1672,7 +1660,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>The shell is closed and given a flat base, then written as an STL in millimetres.</source>
-        <translation>La coque est fermée et dotée d'une base plane, puis écrite en STL en millimètres.</translation>
+        <translation>La coque est fermée et dotée d&apos;une base plane, puis écrite en STL en millimètres.</translation>
     </message>
     <message>
         <source>STL file</source>
@@ -1696,11 +1684,11 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Send to printer host</source>
-        <translation>Envoyer à l'hôte d'impression</translation>
+        <translation>Envoyer à l&apos;hôte d&apos;impression</translation>
     </message>
     <message>
         <source>Print time:</source>
-        <translation>Durée d'impression :</translation>
+        <translation>Durée d&apos;impression :</translation>
     </message>
     <message>
         <source>Host:</source>
@@ -1724,7 +1712,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>PrusaSlicer is not installed</source>
-        <translation>PrusaSlicer n'est pas installé</translation>
+        <translation>PrusaSlicer n&apos;est pas installé</translation>
     </message>
     <message>
         <source>slice to estimate</source>
@@ -1740,7 +1728,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Making the print</source>
-        <translation>Préparation de l'impression</translation>
+        <translation>Préparation de l&apos;impression</translation>
     </message>
     <message>
         <source>Wrote %1
@@ -1780,8 +1768,8 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Imprimante et échelle</translation>
     </message>
     <message>
-        <source>Choose the printer and how large the bust is printed. The box is the printer's build volume.</source>
-        <translation>Choisissez l'imprimante et la taille d'impression du buste. La boîte est le volume d'impression.</translation>
+        <source>Choose the printer and how large the bust is printed. The box is the printer&apos;s build volume.</source>
+        <translation>Choisissez l&apos;imprimante et la taille d&apos;impression du buste. La boîte est le volume d&apos;impression.</translation>
     </message>
     <message>
         <source>Model and printer</source>
@@ -1817,7 +1805,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>Fit the build volume</source>
-        <translation>Remplir le volume d'impression</translation>
+        <translation>Remplir le volume d&apos;impression</translation>
     </message>
     <message>
         <source>A given height</source>
@@ -1828,8 +1816,8 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Grandeur nature</translation>
     </message>
     <message>
-        <source>The paper's rule (build volume / camera loop)</source>
-        <translation>La règle de l'article (volume d'impression / boucle de la caméra)</translation>
+        <source>The paper&apos;s rule (build volume / camera loop)</source>
+        <translation>La règle de l&apos;article (volume d&apos;impression / boucle de la caméra)</translation>
     </message>
     <message>
         <source> mm</source>
@@ -1892,7 +1880,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <name>ScaleWizard</name>
     <message>
         <source>Scale to printer</source>
-        <translation>Mise à l'échelle pour l'imprimante</translation>
+        <translation>Mise à l&apos;échelle pour l&apos;imprimante</translation>
     </message>
     <message>
         <source>%1 (print, %2)</source>
@@ -1916,65 +1904,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>Cancelling…</source>
         <translation>Annulation…</translation>
-    </message>
-</context>
-<context>
-    <name>UsbDevices</name>
-    <message>
-        <source>Kinect v2 (Xbox One)</source>
-        <translation>Kinect v2 (Xbox One)</translation>
-    </message>
-    <message>
-        <source>Kinect v2 for Windows</source>
-        <translation>Kinect v2 pour Windows</translation>
-    </message>
-    <message>
-        <source>Kinect (Xbox 360)</source>
-        <translation>Kinect (Xbox 360)</translation>
-    </message>
-    <message>
-        <source>Arduino board</source>
-        <translation>Carte Arduino</translation>
-    </message>
-    <message>
-        <source>Arduino board (arduino.org)</source>
-        <translation>Carte Arduino (arduino.org)</translation>
-    </message>
-    <message>
-        <source>Arduino-compatible board (CH340 serial)</source>
-        <translation>Carte compatible Arduino (série CH340)</translation>
-    </message>
-    <message>
-        <source>Arduino-compatible board (FTDI serial)</source>
-        <translation>Carte compatible Arduino (série FTDI)</translation>
-    </message>
-    <message>
-        <source>Arduino-compatible board (CP210x serial)</source>
-        <translation>Carte compatible Arduino (série CP210x)</translation>
-    </message>
-    <message>
-        <source>Intel RealSense D435</source>
-        <translation>Intel RealSense D435</translation>
-    </message>
-    <message>
-        <source>Intel RealSense D435i</source>
-        <translation>Intel RealSense D435i</translation>
-    </message>
-    <message>
-        <source>Intel RealSense D455</source>
-        <translation>Intel RealSense D455</translation>
-    </message>
-    <message>
-        <source>Orbbec depth camera</source>
-        <translation>Caméra de profondeur Orbbec</translation>
-    </message>
-    <message>
-        <source>Asus Xtion</source>
-        <translation>Asus Xtion</translation>
-    </message>
-    <message>
-        <source>Asus Xtion Pro Live</source>
-        <translation>Asus Xtion Pro Live</translation>
     </message>
 </context>
 <context>
@@ -2004,7 +1933,7 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     </message>
     <message>
         <source>User interface language (en, fr, zh_CN).</source>
-        <translation>Langue de l'interface (en, fr, zh_CN).</translation>
+        <translation>Langue de l&apos;interface (en, fr, zh_CN).</translation>
     </message>
     <message>
         <source>Start with the procedural bust.</source>
@@ -2013,6 +1942,14 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>Meshes, point clouds or session folders to open.</source>
         <translation>Maillages, nuages de points ou dossiers de session à ouvrir.</translation>
+    </message>
+    <message>
+        <source>Print start-up timestamps (ms since main) on stderr.</source>
+        <translation>Affiche les temps du démarrage (ms depuis main) sur stderr.</translation>
+    </message>
+    <message>
+        <source>Quit once the opened layers are drawn (benchmarks).</source>
+        <translation>Quitte dès que les calques ouverts sont affichés (mesures de performance).</translation>
     </message>
 </context>
 </TS>

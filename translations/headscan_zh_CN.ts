@@ -379,7 +379,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>坐标单位：</translation>
     </message>
     <message>
-        <source>Sampling (as MeshLab's Hausdorff filter)</source>
+        <source>Sampling (as MeshLab&apos;s Hausdorff filter)</source>
         <translation>采样（与 MeshLab 的 Hausdorff 滤镜相同）</translation>
     </message>
     <message>
@@ -506,7 +506,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>Hausdorff</translation>
     </message>
     <message>
-        <source>%1% of A's diagonal</source>
+        <source>%1% of A&apos;s diagonal</source>
         <translation>A 对角线的 %1%</translation>
     </message>
     <message>
@@ -707,7 +707,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>已找到选区（%1 个支撑点）。</translation>
     </message>
     <message>
-        <source>Assumed camera height above the mesh's top:</source>
+        <source>Assumed camera height above the mesh&apos;s top:</source>
         <translation>假定相机高于网格顶部的高度：</translation>
     </message>
 </context>
@@ -1039,7 +1039,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>左视(&amp;L)</translation>
     </message>
     <message>
-        <source>Look from the subject's left (Ctrl+2)</source>
+        <source>Look from the subject&apos;s left (Ctrl+2)</source>
         <translation>从对象左侧观看（Ctrl+2）</translation>
     </message>
     <message>
@@ -1047,7 +1047,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>右视(&amp;I)</translation>
     </message>
     <message>
-        <source>Look from the subject's right (Ctrl+3)</source>
+        <source>Look from the subject&apos;s right (Ctrl+3)</source>
         <translation>从对象右侧观看（Ctrl+3）</translation>
     </message>
     <message>
@@ -1147,10 +1147,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>重做（Ctrl+Shift+Z）</translation>
     </message>
     <message>
-        <source>%1 (not in this build)</source>
-        <translation>%1（此版本中不可用）</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1227,10 +1223,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>会话 %1 已打开</translation>
     </message>
     <message>
-        <source>%1: sessions are not supported by this build</source>
-        <translation>%1：此版本不支持会话</translation>
-    </message>
-    <message>
         <source>%1: not a format headscan reads (PLY, OBJ, STL, OFF, PCD)</source>
         <translation>%1：headscan 无法读取此格式（PLY、OBJ、STL、OFF、PCD）</translation>
     </message>
@@ -1255,20 +1247,12 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>程序化半身像</translation>
     </message>
     <message>
-        <source>The procedural bust is not in this build.</source>
-        <translation>此版本中没有程序化半身像。</translation>
-    </message>
-    <message>
         <source>%1: the screenshot could not be written</source>
         <translation>%1：无法写入截图</translation>
     </message>
     <message>
         <source>Screenshot saved to %1</source>
         <translation>截图已保存到 %1</translation>
-    </message>
-    <message>
-        <source>The %1 wizard is not in this build.</source>
-        <translation>此版本中没有 %1 向导。</translation>
     </message>
     <message>
         <source>Open meshes or point clouds</source>
@@ -1365,6 +1349,10 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     <message>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>There is no wizard named %1.</source>
+        <translation>没有名为 %1 的向导。</translation>
     </message>
 </context>
 <context>
@@ -1484,27 +1472,27 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
 <context>
     <name>QObject</name>
     <message>
-        <source>Add layer "%1"</source>
+        <source>Add layer &quot;%1&quot;</source>
         <translation>添加图层“%1”</translation>
     </message>
     <message>
-        <source>Delete layer "%1"</source>
+        <source>Delete layer &quot;%1&quot;</source>
         <translation>删除图层“%1”</translation>
     </message>
     <message>
-        <source>Show "%1"</source>
+        <source>Show &quot;%1&quot;</source>
         <translation>显示“%1”</translation>
     </message>
     <message>
-        <source>Hide "%1"</source>
+        <source>Hide &quot;%1&quot;</source>
         <translation>隐藏“%1”</translation>
     </message>
     <message>
-        <source>Colour of "%1"</source>
+        <source>Colour of &quot;%1&quot;</source>
         <translation>“%1”的颜色</translation>
     </message>
     <message>
-        <source>Rename "%1" to "%2"</source>
+        <source>Rename &quot;%1&quot; to &quot;%2&quot;</source>
         <translation>将“%1”重命名为“%2”</translation>
     </message>
 </context>
@@ -1542,7 +1530,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>正在行驶环路</translation>
     </message>
     <message>
-        <source>Blue: odometry from the encoders. Orange: the IMU's heading with the odometry's distance. Grey: the simulator's true path.</source>
+        <source>Blue: odometry from the encoders. Orange: the IMU&apos;s heading with the odometry&apos;s distance. Grey: the simulator&apos;s true path.</source>
         <translation>蓝色：编码器里程计。橙色：IMU 航向加里程计距离。灰色：模拟器的真实路径。</translation>
     </message>
     <message>
@@ -1780,7 +1768,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>打印机与缩放</translation>
     </message>
     <message>
-        <source>Choose the printer and how large the bust is printed. The box is the printer's build volume.</source>
+        <source>Choose the printer and how large the bust is printed. The box is the printer&apos;s build volume.</source>
         <translation>选择打印机以及半身像的打印尺寸。方框为打印机的打印空间。</translation>
     </message>
     <message>
@@ -1828,7 +1816,7 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>真实尺寸</translation>
     </message>
     <message>
-        <source>The paper's rule (build volume / camera loop)</source>
+        <source>The paper&apos;s rule (build volume / camera loop)</source>
         <translation>论文中的规则（打印空间 / 相机环路）</translation>
     </message>
     <message>
@@ -1919,65 +1907,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     </message>
 </context>
 <context>
-    <name>UsbDevices</name>
-    <message>
-        <source>Kinect v2 (Xbox One)</source>
-        <translation>Kinect v2（Xbox One）</translation>
-    </message>
-    <message>
-        <source>Kinect v2 for Windows</source>
-        <translation>Kinect v2 for Windows</translation>
-    </message>
-    <message>
-        <source>Kinect (Xbox 360)</source>
-        <translation>Kinect（Xbox 360）</translation>
-    </message>
-    <message>
-        <source>Arduino board</source>
-        <translation>Arduino 板</translation>
-    </message>
-    <message>
-        <source>Arduino board (arduino.org)</source>
-        <translation>Arduino 板（arduino.org）</translation>
-    </message>
-    <message>
-        <source>Arduino-compatible board (CH340 serial)</source>
-        <translation>Arduino 兼容板（CH340 串口）</translation>
-    </message>
-    <message>
-        <source>Arduino-compatible board (FTDI serial)</source>
-        <translation>Arduino 兼容板（FTDI 串口）</translation>
-    </message>
-    <message>
-        <source>Arduino-compatible board (CP210x serial)</source>
-        <translation>Arduino 兼容板（CP210x 串口）</translation>
-    </message>
-    <message>
-        <source>Intel RealSense D435</source>
-        <translation>Intel RealSense D435</translation>
-    </message>
-    <message>
-        <source>Intel RealSense D435i</source>
-        <translation>Intel RealSense D435i</translation>
-    </message>
-    <message>
-        <source>Intel RealSense D455</source>
-        <translation>Intel RealSense D455</translation>
-    </message>
-    <message>
-        <source>Orbbec depth camera</source>
-        <translation>Orbbec 深度相机</translation>
-    </message>
-    <message>
-        <source>Asus Xtion</source>
-        <translation>Asus Xtion</translation>
-    </message>
-    <message>
-        <source>Asus Xtion Pro Live</source>
-        <translation>Asus Xtion Pro Live</translation>
-    </message>
-</context>
-<context>
     <name>View3D</name>
     <message>
         <source>Click two points on a surface</source>
@@ -2013,6 +1942,14 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     <message>
         <source>Meshes, point clouds or session folders to open.</source>
         <translation>要打开的网格、点云或会话文件夹。</translation>
+    </message>
+    <message>
+        <source>Print start-up timestamps (ms since main) on stderr.</source>
+        <translation>在 stderr 上输出启动时间戳（自 main 起的毫秒数）。</translation>
+    </message>
+    <message>
+        <source>Quit once the opened layers are drawn (benchmarks).</source>
+        <translation>打开的图层绘制完成后退出（性能测试用）。</translation>
     </message>
 </context>
 </TS>

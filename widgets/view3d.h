@@ -93,7 +93,7 @@ class View3D : public QWidget {
   void setInteracting(bool on);
   bool interacting() const { return interacting_; }
   static constexpr std::size_t lodThreshold() { return 300000; }
-  static constexpr std::size_t lodTargetTriangles() { return 120000; }
+  static constexpr std::size_t lodTargetTriangles() { return 60000; }
   /// Triangles the next frame draws (visible layers and overlays).
   std::size_t drawnTriangles() const;
   /// Whether layer `id` has its interaction proxy yet.

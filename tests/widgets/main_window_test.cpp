@@ -317,6 +317,21 @@ class MainWindowTest : public QObject {
     }
     qInfo("1M triangles: added and drawn in %lld ms; %.1f ms per orbit frame",
           static_cast<long long>(add_ms), double(timer.elapsed()) / frames);
+    // While the camera is dragged the view draws the proxy, a fraction of the
+    // triangles, and the full mesh again when the mouse rests.
+    const int id = doc()->at(doc()->count() - 1).id;
+    QVERIFY(QTest::qWaitFor([&] { return v->hasProxy(id); }, 60000));
+    const std::size_t full = v->drawnTriangles();
+    QVERIFY(full >= mesh->faces.size());
+    v->setInteracting(true);
+    const std::size_t proxy = v->drawnTriangles();
+    QVERIFY2(proxy > 0 && full - proxy >= mesh->faces.size() * 8 / 10,
+             qPrintable(QString::number(proxy)));
+    const QImage dragged = v->grabImage();
+    v->setInteracting(false);
+    QCOMPARE(v->drawnTriangles(), full);
+    // The proxy is the same surface: the picture barely changes.
+    QVERIFY(imageDifference(dragged, v->grabImage()) < 0.5);
     doc()->undoStack()->undo();
   }
 
