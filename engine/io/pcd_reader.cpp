@@ -179,6 +179,15 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
                                std::to_string(static_cast<std::uint64_t>(need)) +
                                " bytes), but only " + std::to_string(bytes.size() - h.bodyOffset) +
                                " bytes follow the header");
+  // An ascii body is text; PCL's ascii reader dereferenced a null pointer
+  // on one holding a NUL byte (fuzz_pcd).
+  if (h.data == "ascii")
+    for (std::size_t i = h.bodyOffset; i < bytes.size(); ++i) {
+      const auto u = static_cast<unsigned char>(bytes[i]);
+      if (u >= 127 || (u < 32 && !isSpace(bytes[i])))
+        throw InputError(
+            file, "a byte that is not text in the ascii body at offset " + std::to_string(i));
+    }
   if (h.data == "ascii" && static_cast<long double>(h.points) * 2 > left + 1)
     throw InputError(
         file, "header declares " + std::to_string(h.points) + " points, more than the file holds");

@@ -247,6 +247,11 @@ TEST_F(BadInputTest, PcdFieldsPclWouldMisreadAreRefused) {
                           "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
                           "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n# c\n\nPOINTSnan n8\n1 2 3\n");
   expectInputError([&] { readPointCloud(again); }, again, "'POINTS' after the DATA line");
+  // A NUL in an ascii body (fuzz_pcd: PCL's ascii reader crashed on it).
+  const auto nul = file("nul.pcd", std::string("VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                               "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0.5") +
+                                       std::string(1, '\0') + "1 2 3\n4 5 6\n");
+  expectInputError([&] { readPointCloud(nul); }, nul, "a byte that is not text in the ascii body");
   // The same header with consistent fields reads.
   EXPECT_EQ(readPointCloud(pcd("good.pcd", "x y z", "4 4 8", "F F F", "1 1 1", "2")).points.size(),
             2u);
