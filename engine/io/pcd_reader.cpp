@@ -66,6 +66,12 @@ PcdHeader checkHeader(const fs::path& file, const std::string& bytes) {
         throw InputError(file, "not a PCD file (a byte that is not text in the header line " +
                                    shown(line) + ")");
     }
+    // PCL splits a header line at blanks and ends its header at a line whose
+    // first piece is empty: one starting with a space, tab or CR. It then
+    // reads the body with no fields and crashed on a null pointer (fuzz_pcd).
+    if (!line.empty() && (line.front() == ' ' || line.front() == '\t' || line.front() == '\r'))
+      throw InputError(
+          file, "header line " + shown(line) + " starts with a blank (PCL ends the header there)");
     const auto w = words(line);
     if (w.empty() || w[0].front() == '#') continue;
     auto numbers = [&](std::vector<std::uint64_t>& out) {

@@ -252,6 +252,12 @@ TEST_F(BadInputTest, PcdFieldsPclWouldMisreadAreRefused) {
                                                "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0.5") +
                                        std::string(1, '\0') + "1 2 3\n4 5 6\n");
   expectInputError([&] { readPointCloud(nul); }, nul, "a byte that is not text in the ascii body");
+  // A header line starting with a blank ends PCL's header (fuzz_pcd: a null
+  // pointer in PCL's reader followed).
+  const auto blank = file("blank.pcd",
+                          "\t \nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                          "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  expectInputError([&] { readPointCloud(blank); }, blank, "starts with a blank");
   // The same header with consistent fields reads.
   EXPECT_EQ(readPointCloud(pcd("good.pcd", "x y z", "4 4 8", "F F F", "1 1 1", "2")).points.size(),
             2u);
