@@ -22,11 +22,7 @@
 namespace headscan {
 namespace {
 
-std::string quoted(const std::filesystem::path& p) {
-  std::ostringstream s;
-  s << '\'' << p.string() << '\'';
-  return s.str();
-}
+using test::quoted;
 
 std::string command(const std::filesystem::path& a, const std::filesystem::path& b,
                     const std::string& options) {
@@ -131,24 +127,10 @@ TEST(CliCompare, ReportWritesStatsHistogramColouredPlyAndHtml) {
   }
 }
 
-// Output (stdout and stderr) of a shell command line, and its exit code.
-std::string shell(const std::string& line, int* exit_code = nullptr) {
-  std::string out;
-  int status = -1;
-  if (FILE* pipe = popen((line + " 2>&1").c_str(), "r")) {
-    char buffer[4096];
-    while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe))
-      out.append(buffer, n);
-    status = pclose(pipe);
-  }
-  if (exit_code) *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
 // What the dynamic loader maps for the `headscan` executable, without running
 // it (LD_TRACE_LOADED_OBJECTS is what ldd sets).
 std::string loadedLibraries() {
-  return shell("LD_TRACE_LOADED_OBJECTS=1 " + quoted(test::cliPath()));
+  return test::runShell("LD_TRACE_LOADED_OBJECTS=1 " + quoted(test::cliPath())).out;
 }
 
 // Start-up is a fifth of a 1M-sample compare when every verb's libraries are
@@ -189,9 +171,9 @@ TEST(CliCompare, AMissingViewModuleIsAClearError) {
   const std::string line =
       "env DISPLAY=:999 HEADSCAN_REPORT_MODULE=" + quoted(missing) + " " + quoted(test::cliPath()) +
       " " + command(dir / "a.ply", dir / "a.ply", "--report " + quoted(dir / "rep3") + " -q");
-  int status = -1;
-  const std::string out = shell(line, &status);
-  EXPECT_EQ(status, 1) << out;
+  const test::CommandResult result = test::runShell(line);
+  const std::string& out = result.out;
+  EXPECT_EQ(result.exit_code, 1) << out;
   EXPECT_NE(out.find("headscan_report_views.so"), std::string::npos) << out;
   EXPECT_NE(out.find("HEADSCAN_REPORT_MODULE"), std::string::npos) << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "rep3" / "stats.json"));  // written before the views

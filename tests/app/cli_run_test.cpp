@@ -22,21 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string q(const fs::path& p) {
-  std::string out(1, '\'');
-  out.append(p.string());
-  out.push_back('\'');
-  return out;
+  return test::quoted(p);
 }
 
 std::string shell(const std::string& cmd) {
-  std::string out;
-  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p))
-    out += buf;
-  ::pclose(p);
-  return out;
+  return test::runShell(cmd).out;
 }
 
 bool haveTool(const std::string& name) {

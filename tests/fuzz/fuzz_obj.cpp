@@ -10,15 +10,5 @@
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace headscan;
-  // The readers' precondition (formats.h): readFileBytes never hands them an
-  // empty file; readMesh says "empty file" itself.
-  if (size == 0) return 0;
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  try {
-    MeshReadReport report;
-    fuzz::requireValidMesh(io_detail::readObj("fuzz.obj", bytes, &report));
-  } catch (const InputError&) {
-  }
-  return 0;
+  return headscan::fuzz::fuzzMeshReader(data, size, "fuzz.obj", headscan::io_detail::readObj);
 }

@@ -21,7 +21,9 @@
 #include <vector>
 
 #include "engine/core/camera.h"
+#include "engine/core/error.h"
 #include "engine/core/mesh.h"
+#include "engine/io/mesh_io.h"
 
 namespace headscan::fuzz {
 
@@ -71,6 +73,21 @@ inline void requireValidPose(const Pose& p) {
 /// Splits the input at each record-separator byte (0x1e). Harnesses that
 /// build several files (a session directory) take one part per file, so a
 /// mutation changes one file at a time and a seed is one readable text.
+/// One mesh reader of engine/io/formats.h on `data`: any bytes give a valid
+/// mesh or an InputError. The readers' precondition is a non-empty file
+/// (readFileBytes never hands them an empty one; readMesh says "empty file").
+template <typename Reader>
+int fuzzMeshReader(const std::uint8_t* data, std::size_t size, const char* name, Reader read) {
+  if (size == 0) return 0;
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  try {
+    MeshReadReport report;
+    requireValidMesh(read(name, bytes, &report));
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
 inline std::vector<std::string_view> splitParts(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string_view> parts;
   const std::string_view all(reinterpret_cast<const char*>(data), size);

@@ -23,7 +23,9 @@ std::filesystem::path scratchDir(const std::string& name) {
   return dir;
 }
 
-std::filesystem::path cliPath() { return HEADSCAN_TEST_CLI; }
+std::filesystem::path cliPath() {
+  return HEADSCAN_TEST_CLI;
+}
 
 CommandResult runCli(const std::string& args) {
   static int counter = 0;
@@ -47,6 +49,23 @@ CommandResult runCli(const std::string& args) {
   r.err = slurp(errFile);
   std::filesystem::remove(outFile);
   std::filesystem::remove(errFile);
+  return r;
+}
+
+std::string quoted(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
+CommandResult runShell(const std::string& line) {
+  CommandResult r;
+  int status = -1;
+  if (FILE* pipe = ::popen((line + " 2>&1").c_str(), "r")) {
+    char buffer[4096];
+    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
+      r.out.append(buffer, n);
+    status = ::pclose(pipe);
+  }
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
 

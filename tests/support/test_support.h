@@ -23,4 +23,9 @@ struct CommandResult {
 /// Runs `headscan <args>` (args are passed to /bin/sh, quote them) and captures both streams.
 CommandResult runCli(const std::string& args);
 
+/// `p` in single quotes, for the command lines runCli and runShell take.
+std::string quoted(const std::filesystem::path& p);
+/// Runs a /bin/sh command line; `out` holds its stdout and stderr together.
+CommandResult runShell(const std::string& line);
+
 }  // namespace headscan::test

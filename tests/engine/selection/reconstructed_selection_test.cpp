@@ -27,10 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string q(const fs::path& p) {
-  std::string out(1, '\'');
-  out.append(p.string());
-  out.push_back('\'');
-  return out;
+  return test::quoted(p);
 }
 
 struct Scan {
