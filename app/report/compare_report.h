@@ -73,8 +73,8 @@ std::vector<std::filesystem::path> renderDistanceViews(const TriangleMesh& mesh,
                                                        const CompareReportOptions& options);
 
 /// Where renderDistanceViews looks for its module: $HEADSCAN_REPORT_MODULE alone
-/// when it is set; otherwise, in order, beside the executable (the build tree's app/), <exe>/../lib/headscan/ (an
-/// installed tree), and the path this build wrote it to.
+/// when it is set; otherwise, in order, beside the executable (the build tree's app/),
+/// <exe>/../lib/headscan/ (an installed tree), and the path this build wrote it to.
 std::vector<std::filesystem::path> renderModuleCandidates();
 
 }  // namespace headscan::report
