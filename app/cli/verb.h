@@ -30,6 +30,6 @@ bool registerVerb(std::unique_ptr<Verb> verb);
 
 }  // namespace headscan::cli
 
-#define HEADSCAN_REGISTER_VERB(VerbClass) \
+#define HEADSCAN_REGISTER_VERB(VerbClass)                              \
   [[maybe_unused]] static const bool headscan_registered_##VerbClass = \
       ::headscan::cli::registerVerb(std::make_unique<VerbClass>())

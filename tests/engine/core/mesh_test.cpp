@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace headscan {
 namespace {
@@ -50,7 +50,8 @@ TEST(TriangleMesh, AppendReindexesFaces) {
 TEST(TriangleMesh, TransformRotatesNormals) {
   auto m = unitTetrahedron();
   m.computeVertexNormals();
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Vec3f n1 = m.normals[1];
   m.transform(R, Eigen::Vector3d(0, 0, 2));
   EXPECT_NEAR(m.vertices[1].y(), 1.0f, 1e-6);
