@@ -162,6 +162,9 @@ bool LiveScanRunPage::start() {
             fusion::volumeOriginForCentre(params.volume, simulation.scene().look_target);
         params.pose.icp_weight = settings.icp_weight;
         params.pose.hardware_weight = 1.0 - settings.icp_weight;
+        // As `reconstruct --pose-weights`: a blend is the paper's loop, whose
+        // ICP runs without the hardware prior.
+        if (settings.icp_weight < 1.0) params.pose.prior_in_icp = false;
         fusion::KinectFusion kf(params, camera.intrinsics());
         const Eigen::Vector3d centre = simulation.scene().look_target;
         std::set<int> sectors;
