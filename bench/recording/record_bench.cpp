@@ -15,40 +15,17 @@
 #include <thread>
 #include <vector>
 
+#include "bench/support/bench_frames.h"
 #include "devices/recording/recorder.h"
 #include "engine/session/session.h"
 
 using namespace headscan;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::ms;
+using bench::percentile;
+using bench::syntheticFrame;
 
 namespace {
-
-double ms(Clock::duration d) {
-  return std::chrono::duration<double, std::milli>(d).count();
-}
-
-DepthImage syntheticFrame(const CameraIntrinsics& c, int frame) {
-  DepthImage d = DepthImage::zeros(c);
-  const double cxHead = c.width * (0.5 + 0.1 * std::sin(frame * 0.05));
-  for (int v = 0; v < c.height; ++v) {
-    for (int u = 0; u < c.width; ++u) {
-      const double du = (u - cxHead) / 110.0, dv = (v - c.height * 0.45) / 140.0;
-      const double r2 = du * du + dv * dv;
-      double m = r2 < 1.0 ? 1.0 - 0.12 * std::sqrt(1.0 - r2) : 2.4;
-      m += 0.002 * std::sin(u * 0.7 + frame) * std::cos(v * 0.3);
-      const bool hole = ((u * 31 + v * 17 + frame * 7) % 97) == 0;
-      d.data[static_cast<std::size_t>(v) * c.width + u] =
-          hole ? 0 : static_cast<std::uint16_t>(std::lround(m * 1000.0));
-    }
-  }
-  return d;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * (v.size() - 1))];
-}
 
 /// 30 Hz on the wall clock; records how long the consumer held it between frames.
 class PacedCamera final : public DepthSource {
