@@ -678,7 +678,8 @@ void MainWindow::printerHostsDialog() {
     url->setText(table->item(row, 1)->text());
   });
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  dialog.resize(620, 360);
+  // A small table: under half the screen, never the fixed 620x360 it had.
+  sizeDialogToScreen(&dialog, QSize(680, 400), 0.45);
   dialog.exec();
 }
 

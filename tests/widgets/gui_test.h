@@ -22,6 +22,7 @@
 #include "tests/support/test_support.h"
 #include "widgets/task_runner.h"
 #include "widgets/translations.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::test {
 
@@ -52,15 +53,16 @@ inline const QList<QSize>& screenshotSizes() {
 
 /// Saves `w` at each of screenshotSizes() as screenshots/<name>-<WxH>-<lang>.png
 /// (lang: the installed language); a window is shown at the full size, a
-/// dialog at its own size capped to the screen. Returns the last image; `w`
-/// gets its size back.
+/// dialog at the size it opens at on that screen (studio::dialogSizeOn:
+/// the studio's rule, not the size the test gave it). Returns the last
+/// image; `w` gets its size back.
 inline QImage saveScreenshot(QWidget* w, const QString& name) {
   const QSize before = w->size();
   const bool window = qobject_cast<QMainWindow*>(w) != nullptr;
   QImage image;
   for (const QSize& screen : screenshotSizes()) {
-    // A dialog on a smaller screen gets at most the screen less a title bar.
-    const QSize size = window ? screen : before.boundedTo(screen - QSize(0, 40));
+    // The screen less a title bar and a task bar is what a dialog may use.
+    const QSize size = window ? screen : headscan::studio::dialogSizeOn(w, screen - QSize(0, 40));
     w->resize(size);
     image = saveScreenshotAs(w, QStringLiteral("%1-%2x%3-%4")
                                     .arg(name)
@@ -80,7 +82,6 @@ inline void saveWizardInLanguages(const std::function<QWizard*()>& make, const Q
   for (const QString& code : {QStringLiteral("fr"), QStringLiteral("zh_CN")}) {
     QVERIFY(headscan::studio::installLanguage(code));
     std::unique_ptr<QWizard> w(make());
-    w->resize(1280, 800);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w.get()));
     for (int p = 1; p <= pages; ++p) {

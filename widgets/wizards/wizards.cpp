@@ -1,6 +1,17 @@
 #include "widgets/wizards/wizards.h"
 
+#include <QAbstractButton>
+#include <QApplication>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPointer>
+#include <QScreen>
+#include <QTimer>
+#include <QVariant>
 #include <QWizard>
+#include <algorithm>
+#include <functional>
 
 #include "widgets/wizards/device_check_wizard.h"
 #include "widgets/wizards/hausdorff_wizard.h"
@@ -10,6 +21,65 @@
 #include "widgets/wizards/scale_wizard.h"
 
 namespace headscan::studio {
+
+namespace {
+
+/// Calls `redo` (queued: the pages retranslate in their own handlers of the
+/// same event, in no set order) when `watched` changes language, font or style.
+class RelayoutOnChange : public QObject {
+ public:
+  RelayoutOnChange(QObject* watched, std::function<void()> redo)
+      : QObject(watched), redo_(std::move(redo)) {
+    watched->installEventFilter(this);
+  }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    const auto t = event->type();
+    if ((t == QEvent::LanguageChange || t == QEvent::FontChange || t == QEvent::StyleChange) &&
+        !pending_) {
+      pending_ = true;
+      QTimer::singleShot(0, this, [this] {
+        pending_ = false;
+        redo_();
+      });
+    }
+    return QObject::eventFilter(watched, event);
+  }
+
+ private:
+  std::function<void()> redo_;
+  bool pending_ = false;
+};
+
+const char* const kButtonsFilter = "headscanWizardButtons";
+// Where sizeDialogToScreen() leaves its rule, for dialogSizeOn().
+const char* const kComfortable = "headscanDialogComfortable";
+const char* const kFraction = "headscanDialogFraction";
+
+QList<QLabel*> formLabels(const QList<QPointer<QFormLayout>>& forms) {
+  QList<QLabel*> labels;
+  for (const auto& form : forms) {
+    if (!form) continue;
+    for (int row = 0; row < form->rowCount(); ++row) {
+      QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole);
+      if (auto* label = item ? qobject_cast<QLabel*>(item->widget()) : nullptr)
+        labels.append(label);
+    }
+  }
+  return labels;
+}
+
+void alignNow(const QList<QPointer<QFormLayout>>& forms) {
+  const QList<QLabel*> labels = formLabels(forms);
+  int width = 0;
+  for (QLabel* label : labels)
+    width = std::max(width, label->sizeHint().width());
+  for (QLabel* label : labels)
+    label->setMinimumWidth(width);
+}
+
+}  // namespace
 
 QStringList wizardNames() {
   return {QStringLiteral("device-check"),     QStringLiteral("robot-loop"),
@@ -31,7 +101,12 @@ QWizard* createWizard(const QString& name, const StudioContext& context, QWidget
     w = new RobotLoopWizard(context, parent);
   else if (name == QLatin1String("live-scan"))
     w = new LiveScanWizard(context, parent);
-  if (w) translateWizardButtons(w);
+  if (w) {
+    translateWizardButtons(w);
+    // The wizards' own constructors size them for a 1280x800 screen; the
+    // screen they open on decides (issue 7: not stuck at 1280x800 on 1920x1080).
+    sizeDialogToScreen(w);
+  }
   return w;
 }
 
@@ -48,6 +123,67 @@ void translateWizardButtons(QWizard* wizard) {
   // keep theirs: style sheet fonts do not propagate) makes the two agree.
   wizard->setStyleSheet(QStringLiteral("QGroupBox { font-weight: bold; }"));
   wizard->setOption(QWizard::NoBackButtonOnStartPage, true);
+  // QWizard gives its buttons a common width from the English texts; longer
+  // translations ("< Précédent") touched the frame. Each button is made at
+  // least as wide as its own text plus the style's padding on both sides.
+  for (const auto which : {QWizard::BackButton, QWizard::NextButton, QWizard::CommitButton,
+                           QWizard::FinishButton, QWizard::CancelButton, QWizard::HelpButton}) {
+    QAbstractButton* b = wizard->button(which);
+    if (!b) continue;
+    QString text = b->text();
+    text.remove(QLatin1Char('&'));
+    const QFontMetrics fm(b->font());
+    const int padding = 2 * fm.height();
+    b->setMinimumWidth(std::max(b->sizeHint().width(), fm.horizontalAdvance(text) + padding));
+  }
+  if (!wizard->findChild<QObject*>(QLatin1String(kButtonsFilter), Qt::FindDirectChildrenOnly)) {
+    QPointer<QWizard> guard(wizard);
+    auto* filter = new RelayoutOnChange(wizard, [guard] {
+      if (guard) translateWizardButtons(guard);
+    });
+    filter->setObjectName(QLatin1String(kButtonsFilter));
+  }
+}
+
+QSize dialogSizeFor(QSize available, QSize minimum, QSize comfortable, double fraction) {
+  const auto side = [fraction](int avail, int min, int comf) {
+    int s = std::max(int(fraction * avail), std::min(comf, avail));
+    s = std::max(s, min);
+    return std::min(s, avail);
+  };
+  return {side(available.width(), minimum.width(), comfortable.width()),
+          side(available.height(), minimum.height(), comfortable.height())};
+}
+
+void sizeDialogToScreen(QWidget* dialog, QSize comfortable, double fraction) {
+  QScreen* screen = dialog->screen();
+  if (dialog->parentWidget() && dialog->parentWidget()->window()->isVisible())
+    screen = dialog->parentWidget()->window()->screen();
+  if (!screen) screen = QApplication::primaryScreen();
+  if (!screen) return;
+  dialog->setProperty(kComfortable, comfortable);
+  dialog->setProperty(kFraction, fraction);
+  const QRect area = screen->availableGeometry();
+  const QSize size = dialogSizeFor(area.size(), dialog->minimumSizeHint(), comfortable, fraction);
+  dialog->resize(size);
+  dialog->move(area.center() - QPoint(size.width() / 2, size.height() / 2));
+}
+
+QSize dialogSizeOn(const QWidget* dialog, QSize available) {
+  const QVariant comfortable = dialog->property(kComfortable);
+  if (!comfortable.isValid()) return dialog->size().boundedTo(available);
+  return dialogSizeFor(available, dialog->minimumSizeHint(), comfortable.toSize(),
+                       dialog->property(kFraction).toDouble());
+}
+
+void alignFormLabels(const QList<QFormLayout*>& forms) {
+  QList<QPointer<QFormLayout>> guarded;
+  for (QFormLayout* f : forms)
+    if (f) guarded.append(f);
+  if (guarded.isEmpty()) return;
+  alignNow(guarded);
+  if (QWidget* holder = guarded.first()->parentWidget())
+    new RelayoutOnChange(holder, [guarded] { alignNow(guarded); });
 }
 
 }  // namespace headscan::studio
