@@ -38,6 +38,12 @@ class SimulateVerb : public Verb {
         ->default_val("kinect2");
     command.add_flag("--multipath", multipath_,
                      "Add the multipath bias in concave regions (Corti et al. 2016)");
+    command.add_flag("--head-only", head_only_,
+                     "The built-in bust without shoulders: head and neck on a stand, as the "
+                     "paper's head model on the table");
+    command.add_flag("--hair", hair_,
+                     "Dark hair on the back and top of the head: a smooth cap, weak and noisy "
+                     "infrared returns (the case where ICP alone drifts; docs/simulator.md)");
     command.add_option("--out", out_, "Session directory to create (must not exist or be empty)")
         ->required();
   }
@@ -60,6 +66,12 @@ class SimulateVerb : public Verb {
       throw InputError(std::string("--noise"), "unknown model '" + noise_ + "' (off or kinect2)");
     }
     if (multipath_) o.noise.multipath = true;
+    o.hair.enabled = hair_;
+    if (head_only_) {
+      if (!subject_.empty())
+        throw InputError(std::string("--head-only"), "applies to the built-in bust, not --subject");
+      o.bust_shoulders = false;
+    }
     const sim::SimulationSummary s = sim::simulateSession(o, out_, Progress(&console));
     console.finishProgress();
     nlohmann::json r = {{"session", std::filesystem::absolute(s.session).string()},
@@ -88,6 +100,8 @@ class SimulateVerb : public Verb {
   std::uint64_t seed_ = 1;
   std::string noise_ = "kinect2";
   bool multipath_ = false;
+  bool hair_ = false;
+  bool head_only_ = false;
   std::filesystem::path out_;
 };
 

@@ -3,6 +3,7 @@
 add_library(headscan_devices_sim STATIC
   kinect_noise.cpp
   scene.cpp
+  hair.cpp
   depth_renderer.cpp
   robot_sim.cpp
   imu_sim.cpp

@@ -19,7 +19,13 @@ namespace {
 constexpr int kTile = 4;  // 4 x 4 pixels = one 16-wide packet
 
 // Keys that separate the independent draws of one pixel.
-enum Draw : std::uint64_t { kLateral = 1, kAxial = 3, kFlyChance = 5, kFlyMix = 6 };
+enum Draw : std::uint64_t {
+  kLateral = 1,
+  kAxial = 3,
+  kFlyChance = 5,
+  kFlyMix = 6,
+  kWeakReturn = 7
+};
 
 void embreeError(void* user, RTCError code, const char* message) {
   auto* last = static_cast<std::string*>(user);
@@ -33,6 +39,8 @@ struct DepthRenderer::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::string lastError;
+  // Per part, per face reflectivity relative to skin; empty: all 1.
+  std::vector<std::vector<float>> reflectivity;
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -68,6 +76,11 @@ DepthRenderer::DepthRenderer(const Scene& scene, const CameraIntrinsics& intrins
     // Geometry IDs are the part indices, so a hit names its part directly.
     rtcAttachGeometryByID(impl_->scene, g, static_cast<unsigned>(p));
     rtcReleaseGeometry(g);
+    const auto& refl = scene.parts[p].reflectivity;
+    if (!refl.empty() && refl.size() != m.faces.size())
+      throw InputError("scene part " + scene.parts[p].name,
+                       "reflectivity must have one value per face");
+    impl_->reflectivity.push_back(refl);
   }
   rtcCommitScene(impl_->scene);
   if (!impl_->lastError.empty()) throw std::runtime_error(impl_->lastError);
@@ -117,6 +130,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
       static_cast<float>(std::cos(nz.max_incidence_deg * 3.14159265358979323846 / 180.0));
   const std::uint64_t frameSeed = hashKey(seed, frame_key, 0xD5);
   const float axialScale = static_cast<float>(nz.axial_scale);
+  const float minAmp = static_cast<float>(nz.min_relative_amplitude);
   const int tilesX = (W + kTile - 1) / kTile;
   const int tilesY = (H + kTile - 1) / kTile;
 
@@ -179,6 +193,22 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
           const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
           const float cosInc = std::abs(ng.dot(d)) / std::max(ng.norm() * d.norm(), 1e-20f);
           if (nz.grazing_dropout && cosInc < cosMax) continue;
+          // A weakly reflecting face (dark hair): amplitude k cos(theta)
+          // against the confidence threshold, and shot noise 1 / sqrt(k).
+          float noiseGain = 1.f;
+          const auto& refl = impl_->reflectivity[rh.hit.geomID[k]];
+          if (!refl.empty()) {
+            const float kr = refl[rh.hit.primID[k]];
+            if (kr < 1.f) {
+              const float amp = kr * cosInc;
+              if (amp < 2 * minAmp) {
+                if (amp < minAmp) continue;
+                const PixelDraws draws(frameSeed, i);
+                if (draws.uniform(kWeakReturn) > (amp - minAmp) / minAmp) continue;
+              }
+              noiseGain = 1.f / std::sqrt(kr);
+            }
+          }
           out.clean_m[i] = z;
           out.part[i] = static_cast<std::int32_t>(rh.hit.geomID[k]);
           out.face[i] = static_cast<std::int32_t>(rh.hit.primID[k]);
@@ -189,7 +219,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
             const float g = theta / (1.5707963f - theta);
             const float r = z * dirLen[k];
             const float mm = 1.5f - 0.5f * r + 0.3f * r * r + 0.1f * r * std::sqrt(r) * g * g;
-            out.sigma_m[i] = axialScale * 1e-3f * mm / dirLen[k];
+            out.sigma_m[i] = noiseGain * axialScale * 1e-3f * mm / dirLen[k];
           }
         }
       }

@@ -38,6 +38,10 @@ struct KinectNoiseParams {
   double multipath_max_m = 0.008;    // bias never exceeds this
   int multipath_radius_px = 4;       // neighbourhood that defines concavity
   double quantum_m = 0.001;          // output resolution
+  /// Confidence threshold as an amplitude relative to skin face on, for faces
+  /// whose reflectivity is below 1 (hair.h); not in toJson, which describes
+  /// the reference surface: the manifest's scene.hair records it.
+  double min_relative_amplitude = 0.1;
 
   /// Every effect off: the ideal sensor (depth exact up to float rounding).
   static KinectNoiseParams off();

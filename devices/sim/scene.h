@@ -27,6 +27,9 @@ SceneKind sceneKindFromString(const std::string& name);
 struct ScenePart {
   std::string name;
   TriangleMesh mesh;  // world coordinates
+  /// Near-infrared reflectivity of each face relative to skin; empty: 1 for
+  /// every face (the noise model's reference surface). See hair.h.
+  std::vector<float> reflectivity;
 };
 
 struct Scene {

@@ -47,6 +47,7 @@ void SimulationOptions::validate() const {
     throw InputError(std::string("robot"), why);
   if (const std::string why = imu.validate(); !why.empty())
     throw InputError(std::string("imu"), why);
+  if (hair.enabled) hair.validate();
 }
 
 ScanSimulation::ScanSimulation(const SimulationOptions& options, TriangleMesh subject,
@@ -54,6 +55,11 @@ ScanSimulation::ScanSimulation(const SimulationOptions& options, TriangleMesh su
     : options_(options), subjectSource_(std::move(subject_source)) {
   options_.validate();
   scene_ = buildScene(options_.scene, std::move(subject), head_height_m);
+  if (options_.hair.enabled) {
+    // After buildScene, so the camera aims where it would without hair.
+    hairCap_ = applyHair(scene_, options_.hair, head_height_m);
+    options_.noise.min_relative_amplitude = options_.hair.min_relative_amplitude;
+  }
   if (options_.sensor_height_m) scene_.sensor_height_m = *options_.sensor_height_m;
   // The slip shortens every wheel's floor travel alike, so the circle keeps
   // its radius and the loop takes 1 / (1 - slip) longer.
@@ -110,6 +116,15 @@ SessionManifest ScanSimulation::manifest() const {
   m.sensor["depth"]["camera"] = "Kinect v2 (simulated, Embree ray casting)";
   m.scene = scene_.describe();
   m.scene["subject_source"] = subjectSource_;
+  if (options_.hair.enabled) {
+    nlohmann::json h = options_.hair.toJson();
+    const Eigen::Vector3d& c = hairCap_.centre_m;
+    h["cap_centre_m"] = {c.x(), c.y(), c.z()};
+    h["cap_radius_m"] = hairCap_.radius_m;
+    h["hair_faces"] = hairCap_.hair_faces;
+    m.scene["hair"] = h;
+    m.sensor["depth"]["min_relative_amplitude"] = options_.noise.min_relative_amplitude;
+  }
   m.scene["seed"] = options_.seed;
   m.scene["duration_s"] = duration_;
   m.scene["loop_period_s"] = loopPeriod_;
@@ -196,6 +211,16 @@ SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::fi
   MeshWriteOptions wo;
   wo.comment = "headscan simulator ground truth, world frame, metres";
   writeMesh(gt / "subject.ply", subject, wo);
+  // The rest of the seated person (torso, thighs, shins): a selection that
+  // keeps the person's chest under a head-only subject keeps the person, not
+  // the chair or the room, and its scoring must be able to tell them apart.
+  for (const auto& part : sim.scene().parts)
+    if (part.name == "person") {
+      wo.comment =
+          "headscan simulator ground truth: the seated person below the subject, world "
+          "frame, metres";
+      writeMesh(gt / "person.ply", part.mesh, wo);
+    }
   TriangleMesh visible;
   std::vector<int> remap(subject.vertices.size(), -1);
   for (std::size_t f = 0; f < subject.faces.size(); ++f) {

@@ -20,6 +20,7 @@
 
 #include "devices/depth_source.h"
 #include "devices/sim/depth_renderer.h"
+#include "devices/sim/hair.h"
 #include "devices/sim/imu_sim.h"
 #include "devices/sim/kinect_noise.h"
 #include "devices/sim/robot_sim.h"
@@ -33,9 +34,13 @@ struct SimulationOptions {
   std::optional<std::filesystem::path> subject_file;  // default: the procedural bust
   /// Procedural bust: chin-to-crown height. A file: the mesh's full height.
   std::optional<double> subject_height_m;
+  /// Procedural bust only: false gives the head and neck alone (a head
+  /// model on a stand, as the paper's table case), the base cut through the neck.
+  bool bust_shoulders = true;
   int frames = 0;  // 0: every 30 Hz frame of the run; N: N of them, evenly spread
   std::uint64_t seed = 1;
   KinectNoiseParams noise = KinectNoiseParams::kinect2();
+  HairParams hair;  // off by default (hair.h): the drift case of the ablation
   RobotParams robot;
   ImuParams imu;
   CameraIntrinsics intrinsics = CameraIntrinsics::kinectV2();
@@ -67,6 +72,8 @@ class ScanSimulation {
   double duration() const { return duration_; }
   /// Nominal loop period (s) from wheel speeds, geometry and mean slip.
   double loopPeriod() const { return loopPeriod_; }
+  /// The hair cap applyHair made (radius 0 when options().hair is off).
+  const HairCap& hairCap() const { return hairCap_; }
 
   int frameCount() const { return static_cast<int>(frameTimes_.size()); }
   /// The 30 Hz camera tick of kept frame i, and its time (tick / frame rate).
@@ -93,6 +100,7 @@ class ScanSimulation {
   std::vector<double> frameTimes_;
   double duration_ = 0;
   double loopPeriod_ = 0;
+  HairCap hairCap_;
   std::string subjectSource_;
 };
 

@@ -26,9 +26,11 @@ SubjectChoice loadSubject(const SimulationOptions& options, const Progress& prog
   } else {
     BustParams p;
     p.head_height_m = options.subject_height_m.value_or(0.23);
+    p.shoulders = options.bust_shoulders;
     c.mesh = makeProceduralBust(p, progress);
     c.head_height_m = p.head_height_m;
-    c.source = "procedural bust (head height " + std::to_string(p.head_height_m) + " m)";
+    c.source = "procedural bust (head height " + std::to_string(p.head_height_m) + " m" +
+               (p.shoulders ? ")" : ", head and neck only)");
   }
   return c;
 }
