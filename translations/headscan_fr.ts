@@ -7,6 +7,10 @@
         <source>mm</source>
         <translation>mm</translation>
     </message>
+    <message>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
 </context>
 <context>
     <name>DeviceCheckWizard</name>
@@ -17,6 +21,10 @@
     <message>
         <source>Depth camera: %1</source>
         <translation>Caméra de profondeur : %1</translation>
+    </message>
+    <message>
+        <source>Robot board: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -70,16 +78,8 @@
         <translation>Identifiant USB</translation>
     </message>
     <message>
-        <source>Bus / address</source>
-        <translation>Bus / adresse</translation>
-    </message>
-    <message>
         <source>Scan again</source>
         <translation>Rechercher à nouveau</translation>
-    </message>
-    <message>
-        <source>Scanning USB</source>
-        <translation>Recherche USB</translation>
     </message>
     <message>
         <source>Simulated Kinect v2</source>
@@ -98,12 +98,46 @@
         <translation>Appareil USB</translation>
     </message>
     <message>
-        <source>USB could not be enumerated (%1); only the simulated devices are offered.</source>
-        <translation>Impossible d&apos;énumérer l&apos;USB (%1) ; seuls les appareils simulés sont proposés.</translation>
+        <source>Robot board (serial port)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 USB devices found, %2 of them known to headscan.</source>
-        <translation>%1 appareils USB trouvés, dont %2 connus de headscan.</translation>
+        <source>Bus / address or port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot board on serial port:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scanning USB and serial ports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot board (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n serial port(s) that may be a robot board.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>USB could not be enumerated (%1). %2 The simulated devices are always offered.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB device(s) found, %1 of them known to headscan. %2</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -111,10 +145,6 @@
     <message>
         <source>Device tests</source>
         <translation>Tests des appareils</translation>
-    </message>
-    <message>
-        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts.</source>
-        <translation>Chaque appareil doit fournir des données : une image de profondeur, des échantillons du capteur, des impulsions de codeurs.</translation>
     </message>
     <message>
         <source>Device</source>
@@ -175,6 +205,38 @@
     <message>
         <source>not tested</source>
         <translation>non testé</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency-stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped by its watchdog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot board&apos;s wheels turn for half a second.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the board did not answer (details in the log)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -314,22 +376,50 @@
         <translation>Alignement</translation>
     </message>
     <message>
-        <source>Rotation %1°, translation %2 mm, scale %3.
-ICP: %4 iterations, %5; RMS point-to-plane %6 mm, %7% of the pairs kept.</source>
-        <translation>Rotation %1°, translation %2 mm, échelle %3.
-ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</translation>
-    </message>
-    <message>
-        <source>converged</source>
-        <translation>convergé</translation>
-    </message>
-    <message>
-        <source>not converged</source>
-        <translation>non convergé</translation>
-    </message>
-    <message>
         <source>Aligned %1 onto %2: %3</source>
         <translation>%1 aligné sur %2 : %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>ICP: %n iteration</source>
+        <translation>
+            <numerusform>ICP : %n itération</numerusform>
+            <numerusform>ICP : %n itérations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>ICP: %n iterations</source>
+        <translation>
+            <numerusform>ICP : %n itération</numerusform>
+            <numerusform>ICP : %n itérations</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Rotation: %1°</source>
+        <translation>Rotation : %1°</translation>
+    </message>
+    <message>
+        <source>Translation: %1 mm</source>
+        <translation>Translation : %1 mm</translation>
+    </message>
+    <message>
+        <source>Scale: %1</source>
+        <translation>Échelle : %1</translation>
+    </message>
+    <message>
+        <source>%1, converged</source>
+        <translation>%1, convergé</translation>
+    </message>
+    <message>
+        <source>%1, not converged</source>
+        <translation>%1, non convergé</translation>
+    </message>
+    <message>
+        <source>RMS point-to-plane: %1 mm</source>
+        <translation>RMS point-plan : %1 mm</translation>
+    </message>
+    <message>
+        <source>Pairs kept: %1 %</source>
+        <translation>Paires conservées : %1 %</translation>
     </message>
 </context>
 <context>
@@ -482,36 +572,8 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Sens</translation>
     </message>
     <message>
-        <source>Min (mm)</source>
-        <translation>Min (mm)</translation>
-    </message>
-    <message>
-        <source>Max (mm)</source>
-        <translation>Max (mm)</translation>
-    </message>
-    <message>
-        <source>Mean (mm)</source>
-        <translation>Moyenne (mm)</translation>
-    </message>
-    <message>
-        <source>RMS (mm)</source>
-        <translation>RMS (mm)</translation>
-    </message>
-    <message>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
-    </message>
-    <message>
-        <source>Hausdorff</source>
-        <translation>Hausdorff</translation>
-    </message>
-    <message>
-        <source>%1% of A&apos;s diagonal</source>
-        <translation>%1 % de la diagonale de A</translation>
-    </message>
-    <message>
-        <source>%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5 mm.</source>
-        <translation>%1 échantillons sur A, %2 sur B ; %3 ignorés. Échelle de couleurs de %4 à %5 mm.</translation>
     </message>
     <message>
         <source>%1: cannot be written (%2)</source>
@@ -520,6 +582,52 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>Comparison report written to %1</source>
         <translation>Rapport de comparaison écrit dans %1</translation>
+    </message>
+    <message>
+        <source>Min (%1)</source>
+        <translation>Min (%1)</translation>
+    </message>
+    <message>
+        <source>Max (%1)</source>
+        <translation>Max (%1)</translation>
+    </message>
+    <message>
+        <source>Mean (%1)</source>
+        <translation>Moyenne (%1)</translation>
+    </message>
+    <message>
+        <source>RMS (%1)</source>
+        <translation>RMS (%1)</translation>
+    </message>
+    <message>
+        <source>Hausdorff distance</source>
+        <translation>Distance de Hausdorff</translation>
+    </message>
+    <message>
+        <source>Hausdorff, % of A&apos;s diagonal</source>
+        <translation>Hausdorff, % de la diagonale de A</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5.</source>
+        <translation>%1 échantillons sur A, %2 sur B ; %3 ignorés. Plage de couleurs de %4 à %5.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample beyond the colour range (the last bar).</source>
+        <translation>
+            <numerusform>%n échantillon au-delà de la plage de couleurs (la dernière barre).</numerusform>
+            <numerusform>%n échantillons au-delà de la plage de couleurs (la dernière barre).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n samples beyond the colour range (the last bar).</source>
+        <translation>
+            <numerusform>%n échantillon au-delà de la plage de couleurs (la dernière barre).</numerusform>
+            <numerusform>%n échantillons au-delà de la plage de couleurs (la dernière barre).</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -580,10 +688,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation> %</translation>
     </message>
     <message>
-        <source>Bottom (offset):</source>
-        <translation>Bas (décalage) :</translation>
-    </message>
-    <message>
         <source>Top:</source>
         <translation>Haut :</translation>
     </message>
@@ -628,8 +732,30 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Découpe</translation>
     </message>
     <message>
-        <source>Kept %1 of %2 triangles (%3 in the prism, %4 pieces); area %5 cm².</source>
-        <translation>%1 triangles conservés sur %2 (%3 dans le prisme, %4 morceaux) ; aire %5 cm².</translation>
+        <source>Height above the plane (below it when negative)</source>
+        <translation>Hauteur au-dessus du plan (au-dessous si négative)</translation>
+    </message>
+    <message>
+        <source>Bottom:</source>
+        <translation>Bas :</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n piece</source>
+        <translation>
+            <numerusform>%n morceau</numerusform>
+            <numerusform>%n morceaux</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pieces</source>
+        <translation>
+            <numerusform>%n morceau</numerusform>
+            <numerusform>%n morceaux</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Kept %1 of %2 triangles (%3 in the prism, %4); area %5 cm².</source>
+        <translation>%1 triangles conservés sur %2 (%3 dans le prisme, %4) ; aire %5 cm².</translation>
     </message>
 </context>
 <context>
@@ -675,10 +801,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation> mm</translation>
     </message>
     <message>
-        <source>Bust depth below the crown (offset_head):</source>
-        <translation>Profondeur du buste sous le sommet (offset_head) :</translation>
-    </message>
-    <message>
         <source>The automatic selection failed: %1</source>
         <translation>La sélection automatique a échoué : %1</translation>
     </message>
@@ -710,6 +832,14 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <source>Assumed camera height above the mesh&apos;s top:</source>
         <translation>Hauteur supposée de la caméra au-dessus du haut du maillage :</translation>
     </message>
+    <message>
+        <source>Bust depth below the crown:</source>
+        <translation>Profondeur du buste sous le sommet du crâne :</translation>
+    </message>
+    <message>
+        <source>How far down from the crown the seated person&apos;s bust is kept</source>
+        <translation>Jusqu&apos;où, sous le sommet du crâne, le buste de la personne assise est conservé</translation>
+    </message>
 </context>
 <context>
     <name>HeadCropWizard</name>
@@ -740,9 +870,19 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <source>No data yet</source>
         <translation>Pas encore de données</translation>
     </message>
-    <message>
-        <source>%1 mm</source>
-        <translation>%1 mm</translation>
+    <message numerus="yes">
+        <source>%n sample beyond %1 (the last bar)</source>
+        <translation>
+            <numerusform>%n échantillon au-delà de %1 (la dernière barre)</numerusform>
+            <numerusform>%n échantillons au-delà de %1 (la dernière barre)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n samples beyond %1 (the last bar)</source>
+        <translation>
+            <numerusform>%n échantillon au-delà de %1 (la dernière barre)</numerusform>
+            <numerusform>%n échantillons au-delà de %1 (la dernière barre)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -811,10 +951,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Préparation du simulateur…</translation>
     </message>
     <message>
-        <source>Done: %1 frames fused, mesh of %2 triangles. Finish adds it to the document.</source>
-        <translation>Terminé : %1 images fusionnées, maillage de %2 triangles. Terminer l&apos;ajoute au document.</translation>
-    </message>
-    <message>
         <source>Tracking: good</source>
         <translation>Suivi : bon</translation>
     </message>
@@ -831,8 +967,27 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Image rejetée</translation>
     </message>
     <message>
-        <source>Frame %1 of %2 · %3 frames/s · loop covered %4%</source>
-        <translation>Image %1 sur %2 · %3 images/s · boucle couverte à %4 %</translation>
+        <source>Loop covered: %p%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Building the mesh…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n frame(s) fused, mesh of %1 triangles. Finish adds it to the document.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2 · %3 frames/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulator truth (not used by the scan): camera position error so far %1 mm RMS.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1358,8 +1513,8 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
 <context>
     <name>PathPlot</name>
     <message>
-        <source>grid 0.5 m</source>
-        <translation>grille 0,5 m</translation>
+        <source>grid %1 m</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1530,10 +1685,6 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Parcours de la boucle</translation>
     </message>
     <message>
-        <source>Blue: odometry from the encoders. Orange: the IMU&apos;s heading with the odometry&apos;s distance. Grey: the simulator&apos;s true path.</source>
-        <translation>Bleu : odométrie des codeurs. Orange : cap de l&apos;IMU avec la distance de l&apos;odométrie. Gris : trajectoire réelle du simulateur.</translation>
-    </message>
-    <message>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
@@ -1554,16 +1705,8 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Boucle ouverte</translation>
     </message>
     <message>
-        <source>Press Start.</source>
-        <translation>Appuyez sur Démarrer.</translation>
-    </message>
-    <message>
         <source>Starting the robot</source>
         <translation>Démarrage du robot</translation>
-    </message>
-    <message>
-        <source>Stopped at %1 s.</source>
-        <translation>Arrêté à %1 s.</translation>
     </message>
     <message>
         <source>EMERGENCY STOP: motors off. Close the wizard to reset.</source>
@@ -1582,20 +1725,56 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>odométrie</translation>
     </message>
     <message>
-        <source>IMU heading + odometry distance</source>
-        <translation>cap de l&apos;IMU + distance de l&apos;odométrie</translation>
-    </message>
-    <message>
         <source>Loop open: %1° of 360° turned</source>
         <translation>Boucle ouverte : %1° sur 360° parcourus</translation>
     </message>
     <message>
-        <source>t = %1 s of %2 s · IMU heading drift %3°</source>
-        <translation>t = %1 s sur %2 s · dérive du cap de l&apos;IMU %3°</translation>
+        <source>Blue: odometry from the encoders. Orange: the hardware pose (IMU attitude and odometry distance) the reconstruction uses. Grey band: the simulator&apos;s true path.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Loop closed: %1° turned, now %2 cm past the start</source>
-        <translation>Boucle fermée : %1° parcourus, maintenant %2 cm après le départ</translation>
+        <source>Press Start. One loop takes %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drive the loop again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Starting the robot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closed after %1 s, %2 cm from the start by odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IMU + odometry (hardware pose)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closed: %1° turned in %2 s; the robot stopped %3 cm from its start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned loop: %1 s; driven: %2 s (the wheels slip a little on the floor).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>t = %1 s of the %2 s loop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulator truth (a real robot does not know it): odometry %1 cm off, IMU + odometry %2 cm off.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1719,30 +1898,12 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>trancher pour estimer</translation>
     </message>
     <message>
-        <source>Printed size: %1</source>
-        <translation>Taille imprimée : %1</translation>
-    </message>
-    <message>
         <source>Building the printable shell…</source>
         <translation>Construction de la coque imprimable…</translation>
     </message>
     <message>
         <source>Making the print</source>
         <translation>Préparation de l&apos;impression</translation>
-    </message>
-    <message>
-        <source>Wrote %1
-%2 × %3 × %4 mm, %5 triangles; %6 the %7.</source>
-        <translation>%1 écrit
-%2 × %3 × %4 mm, %5 triangles ; %6 dans la %7.</translation>
-    </message>
-    <message>
-        <source>fits</source>
-        <translation>tient</translation>
-    </message>
-    <message>
-        <source>does NOT fit</source>
-        <translation>ne tient PAS</translation>
     </message>
     <message>
         <source>Slicing</source>
@@ -1759,6 +1920,36 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>Sent: %1</source>
         <translation>Envoyé : %1</translation>
+    </message>
+    <message>
+        <source>No printer host - add one in Settings</source>
+        <translation>Aucun hôte d&apos;impression - ajoutez-en un dans les Paramètres</translation>
+    </message>
+    <message>
+        <source>Printed size (scaled model): %1
+The printable shell is measured when it is written.</source>
+        <translation>Taille imprimée (modèle mis à l&apos;échelle) : %1
+La coque imprimable est mesurée une fois écrite.</translation>
+    </message>
+    <message>
+        <source>Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.</source>
+        <translation>Taille imprimée (coque imprimable) : %1 × %2 × %3 mm, %4 triangles.</translation>
+    </message>
+    <message>
+        <source>It fits the %1.</source>
+        <translation>Elle tient dans l&apos;imprimante %1.</translation>
+    </message>
+    <message>
+        <source>It does NOT fit the %1.</source>
+        <translation>Elle ne tient PAS dans l&apos;imprimante %1.</translation>
+    </message>
+    <message>
+        <source>Written to %1</source>
+        <translation>Écrite dans %1</translation>
+    </message>
+    <message>
+        <source>%1 written: %2</source>
+        <translation>%1 écrit : %2</translation>
     </message>
 </context>
 <context>
@@ -1868,12 +2059,16 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
         <translation>Choisissez un modèle et une imprimante.</translation>
     </message>
     <message>
-        <source>Printed size: %1</source>
-        <translation>Taille imprimée : %1</translation>
-    </message>
-    <message>
         <source>Too large for this printer: %1</source>
         <translation>Trop grand pour cette imprimante : %1</translation>
+    </message>
+    <message>
+        <source>Printed size (scaled model): %1</source>
+        <translation>Taille imprimée (modèle mis à l&apos;échelle) : %1</translation>
+    </message>
+    <message>
+        <source>The printable shell of the next page is %1 mm lower (its base is cut flat) and within a voxel (%2 mm) of this size otherwise.</source>
+        <translation>La coque imprimable de la page suivante est %1 mm moins haute (sa base est coupée à plat) et, pour le reste, à un voxel (%2 mm) près de cette taille.</translation>
     </message>
 </context>
 <context>
@@ -1885,6 +2080,14 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>%1 (print, %2)</source>
         <translation>%1 (impression, %2)</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 mm (scale %4)</source>
+        <translation>%1 × %2 × %3 mm (échelle %4)</translation>
+    </message>
+    <message>
+        <source>%1, turned 90°</source>
+        <translation>%1, tourné de 90°</translation>
     </message>
 </context>
 <context>
@@ -1904,6 +2107,25 @@ ICP : %4 itérations, %5 ; RMS point-plan %6 mm, %7 % des paires conservées.</t
     <message>
         <source>Cancelling…</source>
         <translation>Annulation…</translation>
+    </message>
+</context>
+<context>
+    <name>UsbDevices</name>
+    <message>
+        <source>no USB bus is visible here (no /dev/bus/usb, e.g. inside a container without a USB pass-through)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no permission to read /dev/bus/usb (add a udev rule or join the plugdev group)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>libusb failed with %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the enumeration failed unexpectedly</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

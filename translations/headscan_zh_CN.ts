@@ -7,6 +7,10 @@
         <source>mm</source>
         <translation>毫米</translation>
     </message>
+    <message>
+        <source>µm</source>
+        <translation>微米</translation>
+    </message>
 </context>
 <context>
     <name>DeviceCheckWizard</name>
@@ -17,6 +21,10 @@
     <message>
         <source>Depth camera: %1</source>
         <translation>深度相机：%1</translation>
+    </message>
+    <message>
+        <source>Robot board: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -70,16 +78,8 @@
         <translation>USB 标识</translation>
     </message>
     <message>
-        <source>Bus / address</source>
-        <translation>总线 / 地址</translation>
-    </message>
-    <message>
         <source>Scan again</source>
         <translation>重新扫描</translation>
-    </message>
-    <message>
-        <source>Scanning USB</source>
-        <translation>正在扫描 USB</translation>
     </message>
     <message>
         <source>Simulated Kinect v2</source>
@@ -98,12 +98,44 @@
         <translation>USB 设备</translation>
     </message>
     <message>
-        <source>USB could not be enumerated (%1); only the simulated devices are offered.</source>
-        <translation>无法枚举 USB（%1）；仅提供模拟设备。</translation>
+        <source>Robot board (serial port)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 USB devices found, %2 of them known to headscan.</source>
-        <translation>找到 %1 个 USB 设备，其中 %2 个为 headscan 已知设备。</translation>
+        <source>Bus / address or port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot board on serial port:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scanning USB and serial ports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot board (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n serial port(s) that may be a robot board.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>USB could not be enumerated (%1). %2 The simulated devices are always offered.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB device(s) found, %1 of them known to headscan. %2</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -111,10 +143,6 @@
     <message>
         <source>Device tests</source>
         <translation>设备测试</translation>
-    </message>
-    <message>
-        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts.</source>
-        <translation>向每个设备请求数据：深度帧、传感器采样、编码器计数。</translation>
     </message>
     <message>
         <source>Device</source>
@@ -175,6 +203,38 @@
     <message>
         <source>not tested</source>
         <translation>未测试</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency-stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped by its watchdog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot board&apos;s wheels turn for half a second.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the board did not answer (details in the log)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -314,22 +374,48 @@
         <translation>对齐</translation>
     </message>
     <message>
-        <source>Rotation %1°, translation %2 mm, scale %3.
-ICP: %4 iterations, %5; RMS point-to-plane %6 mm, %7% of the pairs kept.</source>
-        <translation>旋转 %1°，平移 %2 毫米，缩放 %3。
-ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</translation>
-    </message>
-    <message>
-        <source>converged</source>
-        <translation>已收敛</translation>
-    </message>
-    <message>
-        <source>not converged</source>
-        <translation>未收敛</translation>
-    </message>
-    <message>
         <source>Aligned %1 onto %2: %3</source>
         <translation>已将 %1 对齐到 %2：%3</translation>
+    </message>
+    <message numerus="yes">
+        <source>ICP: %n iteration</source>
+        <translation>
+            <numerusform>ICP：%n 次迭代</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>ICP: %n iterations</source>
+        <translation>
+            <numerusform>ICP：%n 次迭代</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Rotation: %1°</source>
+        <translation>旋转：%1°</translation>
+    </message>
+    <message>
+        <source>Translation: %1 mm</source>
+        <translation>平移：%1 毫米</translation>
+    </message>
+    <message>
+        <source>Scale: %1</source>
+        <translation>缩放：%1</translation>
+    </message>
+    <message>
+        <source>%1, converged</source>
+        <translation>%1，已收敛</translation>
+    </message>
+    <message>
+        <source>%1, not converged</source>
+        <translation>%1，未收敛</translation>
+    </message>
+    <message>
+        <source>RMS point-to-plane: %1 mm</source>
+        <translation>点到平面均方根：%1 毫米</translation>
+    </message>
+    <message>
+        <source>Pairs kept: %1 %</source>
+        <translation>保留的点对：%1%</translation>
     </message>
 </context>
 <context>
@@ -482,36 +568,8 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>方向</translation>
     </message>
     <message>
-        <source>Min (mm)</source>
-        <translation>最小 (毫米)</translation>
-    </message>
-    <message>
-        <source>Max (mm)</source>
-        <translation>最大 (毫米)</translation>
-    </message>
-    <message>
-        <source>Mean (mm)</source>
-        <translation>平均 (毫米)</translation>
-    </message>
-    <message>
-        <source>RMS (mm)</source>
-        <translation>均方根 (毫米)</translation>
-    </message>
-    <message>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
-    </message>
-    <message>
-        <source>Hausdorff</source>
-        <translation>Hausdorff</translation>
-    </message>
-    <message>
-        <source>%1% of A&apos;s diagonal</source>
-        <translation>A 对角线的 %1%</translation>
-    </message>
-    <message>
-        <source>%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5 mm.</source>
-        <translation>A 上 %1 个采样点，B 上 %2 个；忽略 %3 个。颜色范围 %4 至 %5 毫米。</translation>
     </message>
     <message>
         <source>%1: cannot be written (%2)</source>
@@ -520,6 +578,50 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     <message>
         <source>Comparison report written to %1</source>
         <translation>比较报告已写入 %1</translation>
+    </message>
+    <message>
+        <source>Min (%1)</source>
+        <translation>最小 (%1)</translation>
+    </message>
+    <message>
+        <source>Max (%1)</source>
+        <translation>最大 (%1)</translation>
+    </message>
+    <message>
+        <source>Mean (%1)</source>
+        <translation>平均 (%1)</translation>
+    </message>
+    <message>
+        <source>RMS (%1)</source>
+        <translation>均方根 (%1)</translation>
+    </message>
+    <message>
+        <source>Hausdorff distance</source>
+        <translation>豪斯多夫距离</translation>
+    </message>
+    <message>
+        <source>Hausdorff, % of A&apos;s diagonal</source>
+        <translation>豪斯多夫距离占 A 对角线的百分比</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1%</translation>
+    </message>
+    <message>
+        <source>%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5.</source>
+        <translation>A 上 %1 个样本，B 上 %2 个；忽略 %3 个。颜色范围 %4 至 %5。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample beyond the colour range (the last bar).</source>
+        <translation>
+            <numerusform>%n 个样本超出颜色范围（最后一根柱）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n samples beyond the colour range (the last bar).</source>
+        <translation>
+            <numerusform>%n 个样本超出颜色范围（最后一根柱）。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -580,10 +682,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation> %</translation>
     </message>
     <message>
-        <source>Bottom (offset):</source>
-        <translation>底部（偏移）：</translation>
-    </message>
-    <message>
         <source>Top:</source>
         <translation>顶部：</translation>
     </message>
@@ -628,8 +726,28 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>正在裁剪</translation>
     </message>
     <message>
-        <source>Kept %1 of %2 triangles (%3 in the prism, %4 pieces); area %5 cm².</source>
-        <translation>保留 %2 个三角形中的 %1 个（棱柱内 %3 个，%4 块）；面积 %5 平方厘米。</translation>
+        <source>Height above the plane (below it when negative)</source>
+        <translation>平面以上的高度（负值表示在平面以下）</translation>
+    </message>
+    <message>
+        <source>Bottom:</source>
+        <translation>底部：</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n piece</source>
+        <translation>
+            <numerusform>%n 块</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pieces</source>
+        <translation>
+            <numerusform>%n 块</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Kept %1 of %2 triangles (%3 in the prism, %4); area %5 cm².</source>
+        <translation>保留 %1 / %2 个三角形（棱柱内 %3 个，%4）；面积 %5 平方厘米。</translation>
     </message>
 </context>
 <context>
@@ -675,10 +793,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation> 毫米</translation>
     </message>
     <message>
-        <source>Bust depth below the crown (offset_head):</source>
-        <translation>头顶以下的半身深度（offset_head）：</translation>
-    </message>
-    <message>
         <source>The automatic selection failed: %1</source>
         <translation>自动选区失败：%1</translation>
     </message>
@@ -710,6 +824,14 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <source>Assumed camera height above the mesh&apos;s top:</source>
         <translation>假定相机高于网格顶部的高度：</translation>
     </message>
+    <message>
+        <source>Bust depth below the crown:</source>
+        <translation>头顶以下的胸像深度：</translation>
+    </message>
+    <message>
+        <source>How far down from the crown the seated person&apos;s bust is kept</source>
+        <translation>从头顶向下保留坐姿人物胸像的深度</translation>
+    </message>
 </context>
 <context>
     <name>HeadCropWizard</name>
@@ -740,9 +862,17 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <source>No data yet</source>
         <translation>暂无数据</translation>
     </message>
-    <message>
-        <source>%1 mm</source>
-        <translation>%1 毫米</translation>
+    <message numerus="yes">
+        <source>%n sample beyond %1 (the last bar)</source>
+        <translation>
+            <numerusform>超出 %1 的样本 %n 个（最后一根柱）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n samples beyond %1 (the last bar)</source>
+        <translation>
+            <numerusform>超出 %1 的样本 %n 个（最后一根柱）</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -811,10 +941,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>正在准备模拟器…</translation>
     </message>
     <message>
-        <source>Done: %1 frames fused, mesh of %2 triangles. Finish adds it to the document.</source>
-        <translation>完成：已融合 %1 帧，网格含 %2 个三角形。“完成”会将其加入文档。</translation>
-    </message>
-    <message>
         <source>Tracking: good</source>
         <translation>跟踪：良好</translation>
     </message>
@@ -831,8 +957,26 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>帧被拒绝</translation>
     </message>
     <message>
-        <source>Frame %1 of %2 · %3 frames/s · loop covered %4%</source>
-        <translation>第 %1 帧 / 共 %2 帧 · %3 帧/秒 · 环路覆盖 %4%</translation>
+        <source>Loop covered: %p%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Building the mesh…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n frame(s) fused, mesh of %1 triangles. Finish adds it to the document.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2 · %3 frames/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulator truth (not used by the scan): camera position error so far %1 mm RMS.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1358,8 +1502,8 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
 <context>
     <name>PathPlot</name>
     <message>
-        <source>grid 0.5 m</source>
-        <translation>网格 0.5 米</translation>
+        <source>grid %1 m</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1530,10 +1674,6 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>正在行驶环路</translation>
     </message>
     <message>
-        <source>Blue: odometry from the encoders. Orange: the IMU&apos;s heading with the odometry&apos;s distance. Grey: the simulator&apos;s true path.</source>
-        <translation>蓝色：编码器里程计。橙色：IMU 航向加里程计距离。灰色：模拟器的真实路径。</translation>
-    </message>
-    <message>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -1554,16 +1694,8 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>环路未闭合</translation>
     </message>
     <message>
-        <source>Press Start.</source>
-        <translation>请按“开始”。</translation>
-    </message>
-    <message>
         <source>Starting the robot</source>
         <translation>正在启动机器人</translation>
-    </message>
-    <message>
-        <source>Stopped at %1 s.</source>
-        <translation>已在 %1 秒停止。</translation>
     </message>
     <message>
         <source>EMERGENCY STOP: motors off. Close the wizard to reset.</source>
@@ -1582,20 +1714,56 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>里程计</translation>
     </message>
     <message>
-        <source>IMU heading + odometry distance</source>
-        <translation>IMU 航向 + 里程计距离</translation>
-    </message>
-    <message>
         <source>Loop open: %1° of 360° turned</source>
         <translation>环路未闭合：已转 %1°（共 360°）</translation>
     </message>
     <message>
-        <source>t = %1 s of %2 s · IMU heading drift %3°</source>
-        <translation>t = %1 秒 / 共 %2 秒 · IMU 航向漂移 %3°</translation>
+        <source>Blue: odometry from the encoders. Orange: the hardware pose (IMU attitude and odometry distance) the reconstruction uses. Grey band: the simulator&apos;s true path.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Loop closed: %1° turned, now %2 cm past the start</source>
-        <translation>环路已闭合：已转 %1°，现已越过起点 %2 厘米</translation>
+        <source>Press Start. One loop takes %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drive the loop again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Starting the robot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closed after %1 s, %2 cm from the start by odometry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IMU + odometry (hardware pose)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closed: %1° turned in %2 s; the robot stopped %3 cm from its start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned loop: %1 s; driven: %2 s (the wheels slip a little on the floor).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>t = %1 s of the %2 s loop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulator truth (a real robot does not know it): odometry %1 cm off, IMU + odometry %2 cm off.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1719,30 +1887,12 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>切片后估算</translation>
     </message>
     <message>
-        <source>Printed size: %1</source>
-        <translation>打印尺寸：%1</translation>
-    </message>
-    <message>
         <source>Building the printable shell…</source>
         <translation>正在生成可打印外壳…</translation>
     </message>
     <message>
         <source>Making the print</source>
         <translation>正在生成打印模型</translation>
-    </message>
-    <message>
-        <source>Wrote %1
-%2 × %3 × %4 mm, %5 triangles; %6 the %7.</source>
-        <translation>已写入 %1
-%2 × %3 × %4 毫米，%5 个三角形；%7：%6。</translation>
-    </message>
-    <message>
-        <source>fits</source>
-        <translation>放得下</translation>
-    </message>
-    <message>
-        <source>does NOT fit</source>
-        <translation>放不下</translation>
     </message>
     <message>
         <source>Slicing</source>
@@ -1759,6 +1909,36 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     <message>
         <source>Sent: %1</source>
         <translation>已发送：%1</translation>
+    </message>
+    <message>
+        <source>No printer host - add one in Settings</source>
+        <translation>没有打印主机 - 请在设置中添加</translation>
+    </message>
+    <message>
+        <source>Printed size (scaled model): %1
+The printable shell is measured when it is written.</source>
+        <translation>打印尺寸（缩放后的模型）：%1
+可打印外壳在写入后测量。</translation>
+    </message>
+    <message>
+        <source>Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.</source>
+        <translation>打印尺寸（可打印外壳）：%1 × %2 × %3 毫米，%4 个三角形。</translation>
+    </message>
+    <message>
+        <source>It fits the %1.</source>
+        <translation>可以放入 %1 打印机。</translation>
+    </message>
+    <message>
+        <source>It does NOT fit the %1.</source>
+        <translation>无法放入 %1 打印机。</translation>
+    </message>
+    <message>
+        <source>Written to %1</source>
+        <translation>已写入 %1</translation>
+    </message>
+    <message>
+        <source>%1 written: %2</source>
+        <translation>已写入 %1：%2</translation>
     </message>
 </context>
 <context>
@@ -1868,12 +2048,16 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
         <translation>请选择模型和打印机。</translation>
     </message>
     <message>
-        <source>Printed size: %1</source>
-        <translation>打印尺寸：%1</translation>
-    </message>
-    <message>
         <source>Too large for this printer: %1</source>
         <translation>对此打印机过大：%1</translation>
+    </message>
+    <message>
+        <source>Printed size (scaled model): %1</source>
+        <translation>打印尺寸（缩放后的模型）：%1</translation>
+    </message>
+    <message>
+        <source>The printable shell of the next page is %1 mm lower (its base is cut flat) and within a voxel (%2 mm) of this size otherwise.</source>
+        <translation>下一页的可打印外壳低 %1 毫米（底部被切平），其余尺寸与此相差不超过一个体素（%2 毫米）。</translation>
     </message>
 </context>
 <context>
@@ -1885,6 +2069,14 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     <message>
         <source>%1 (print, %2)</source>
         <translation>%1（打印，%2）</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 mm (scale %4)</source>
+        <translation>%1 × %2 × %3 毫米（比例 %4）</translation>
+    </message>
+    <message>
+        <source>%1, turned 90°</source>
+        <translation>%1，旋转 90°</translation>
     </message>
 </context>
 <context>
@@ -1904,6 +2096,25 @@ ICP：%4 次迭代，%5；点到平面 RMS %6 毫米，保留 %7% 的点对。</
     <message>
         <source>Cancelling…</source>
         <translation>正在取消…</translation>
+    </message>
+</context>
+<context>
+    <name>UsbDevices</name>
+    <message>
+        <source>no USB bus is visible here (no /dev/bus/usb, e.g. inside a container without a USB pass-through)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no permission to read /dev/bus/usb (add a udev rule or join the plugdev group)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>libusb failed with %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the enumeration failed unexpectedly</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
