@@ -30,6 +30,10 @@
 #include <string>
 #include <vector>
 
+#include <sys/mman.h>
+#include <cstdlib>
+#include <new>
+
 #include "engine/core/error.h"
 #include "engine/meshing/marching_cubes.h"
 
@@ -416,6 +420,136 @@ AxisBox bustBounds(const BustParams& params) {
   return boundsOf(cachedCalibration(params)->shape);
 }
 
+namespace {
+
+/// The samples of the grid: never zero-filled (every sample is written by
+/// one of the three levels) and, on Linux, in transparent huge pages, so
+/// that the 50 to 100 MB of a default bust take a few dozen page faults
+/// instead of about 20,000 (start-up of the studio, issue 7).
+class SampleBuffer {
+ public:
+  explicit SampleBuffer(std::size_t n) {
+    constexpr std::size_t kHuge = std::size_t(2) << 20;
+    bytes_ = (n * sizeof(float) + kHuge - 1) / kHuge * kHuge;
+    data_ = static_cast<float*>(std::aligned_alloc(kHuge, bytes_));
+    if (!data_) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(data_, bytes_, MADV_HUGEPAGE);  // advice only: no huge pages is fine
+#endif
+  }
+  ~SampleBuffer() {
+    std::free(data_);
+  }
+  SampleBuffer(const SampleBuffer&) = delete;
+  SampleBuffer& operator=(const SampleBuffer&) = delete;
+  float* data() {
+    return data_;
+  }
+
+ private:
+  float* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
+
+struct LevelContext {
+  const Shape& shape;
+  V3 origin;
+  double voxel;
+  Eigen::Vector3i dims;
+  float* values;
+  const Progress& progress;
+  std::atomic<bool>& stop;
+  std::atomic<int>& planesDone;
+  int totalPlanes;
+};
+
+/// One level of the coarse-to-fine sampling: every Step-th sample not
+/// already done by the coarser level (Step = 4 evaluates all of its
+/// lattice). A sample of a finer level lies at Step from the corners of the
+/// coarser cell round it on each axis where it is off the coarser lattice
+/// and at 0 on the others, so all its corners are at one distance,
+/// Step * sqrt(number of off-lattice axes) voxels. The bound and its sign
+/// are taken corner by corner, in the same order and with the same float
+/// operations as the per-sample formula |d(x)| >= |d(c)| - |x - c|, so the
+/// values (and the mesh) do not depend on how the loops are arranged; Step
+/// is a compile-time constant so that the lattice tests are masks, not
+/// divisions.
+template <int Step>
+void sampleLevel(const LevelContext& c) {
+  constexpr int kParent = 2 * Step;
+  // Band (voxels) inside which a bounded sample is evaluated anyway.
+  constexpr double kBandInVoxels = Step == 2 ? 4.0 : Step == 1 ? 1.5 : 0.0;
+  const float band = static_cast<float>(kBandInVoxels * c.voxel);
+  // Corner distance (metres) by number of off-lattice axes.
+  float cornerDistance[4];
+  for (int k = 0; k < 4; ++k)
+    cornerDistance[k] = static_cast<float>(c.voxel * std::sqrt(double(k * Step * Step)));
+  const int nx = c.dims.x(), ny = c.dims.y(), nz = c.dims.z();
+  const std::size_t sx = static_cast<std::size_t>(nx);
+  const std::size_t sxy = sx * static_cast<std::size_t>(ny);
+  float* const values = c.values;
+  tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& r) {
+    for (int z = r.begin(); z != r.end(); ++z) {
+      if (z % Step != 0) continue;
+      if (c.stop.load(std::memory_order_relaxed)) return;
+      if (c.progress.cancelled()) {
+        c.stop = true;
+        return;
+      }
+      const bool zOff = Step < 4 && (z % kParent) != 0;
+      const int z0 = z / kParent * kParent;
+      const std::size_t zs[2] = {sxy * std::size_t(z0),
+                                 sxy * std::size_t(zOff ? z0 + kParent : z0)};
+      for (int y = 0; y < ny; y += Step) {
+        float* const row = values + sxy * std::size_t(z) + sx * std::size_t(y);
+        const double py = c.origin.y() + c.voxel * y;
+        const double pz = c.origin.z() + c.voxel * z;
+        if constexpr (Step == 4) {
+          for (int x = 0; x < nx; x += Step)
+            row[x] =
+                static_cast<float>(shapeDistance(c.shape, V3(c.origin.x() + c.voxel * x, py, pz)));
+          continue;
+        }
+        const bool yOff = (y % kParent) != 0;
+        const int y0 = y / kParent * kParent;
+        const std::size_t ys[2] = {sx * std::size_t(y0),
+                                   sx * std::size_t(yOff ? y0 + kParent : y0)};
+        // The four corner rows, in the order of the per-sample formula
+        // (bit 1 of the corner index: y, bit 2: z).
+        const float* corner[4];
+        for (int k = 0; k < 4; ++k)
+          corner[k] = values + zs[(k >> 1) & 1] + ys[k & 1];
+        const int offAxesYZ = int(yOff) + int(zOff);
+        // On the coarser lattice in y and z, the even x are done already.
+        const int xStart = offAxesYZ == 0 ? Step : 0;
+        const int xStride = offAxesYZ == 0 ? kParent : Step;
+        for (int x = xStart; x < nx; x += xStride) {
+          const bool xOff = (x % kParent) != 0;
+          const int x0 = x / kParent * kParent;
+          const int xs[2] = {x0, xOff ? x0 + kParent : x0};
+          const float d = cornerDistance[offAxesYZ + int(xOff)];
+          float bound = -1.0f, sign = 1.0f;
+          for (int k = 0; k < 8; ++k) {
+            const float v = corner[k >> 1][xs[k & 1]];
+            const float b = std::abs(v) - d;
+            if (b > bound) {
+              bound = b;
+              sign = v < 0 ? -1.0f : 1.0f;
+            }
+          }
+          row[x] = bound >= band ? sign * bound
+                                 : static_cast<float>(shapeDistance(
+                                       c.shape, V3(c.origin.x() + c.voxel * x, py, pz)));
+        }
+      }
+      const int done = ++c.planesDone;
+      if ((done & 7) == 0) c.progress.report(0.7 * double(done) / c.totalPlanes, "procedural bust");
+    }
+  });
+}
+
+}  // namespace
+
 TriangleMesh makeProceduralBust(const BustParams& params, const Progress& progress) {
   if (!(params.voxel_m > 0.0) || !std::isfinite(params.voxel_m))
     throw InputError(std::string("bust parameters"), "voxel_m must be positive and finite");
@@ -444,70 +578,18 @@ TriangleMesh makeProceduralBust(const BustParams& params, const Progress& progre
   // keeps that bound, with the corners' sign, instead of being evaluated.
   // Marching cubes reads magnitudes only on edges the surface crosses, whose
   // ends are within a voxel of it and so always evaluated.
-  const std::size_t nx = static_cast<std::size_t>(dims.x());
-  const std::size_t nxy = nx * static_cast<std::size_t>(dims.y());
-  auto index = [&](int x, int y, int z) {
-    return static_cast<std::size_t>(x) + nx * static_cast<std::size_t>(y) +
-           nxy * static_cast<std::size_t>(z);
-  };
-  std::vector<float> values(static_cast<std::size_t>(samples));
+  SampleBuffer values(static_cast<std::size_t>(samples));
   std::atomic<bool> stop{false};
   std::atomic<int> planesDone{0};
   const int totalPlanes = dims.z() + (dims.z() + 1) / 2 + (dims.z() - 1) / 4 + 1;
-  const double bandInVoxels[3] = {0.0, 1.5, 4.0};  // for steps 1, 2 (4 is exact)
-  // Distances in metres by squared distance in samples (offsets up to 4 per axis).
-  std::array<float, 49> distance{};
-  for (std::size_t i = 0; i < distance.size(); ++i)
-    distance[i] = static_cast<float>(voxel * std::sqrt(double(i)));
-  for (int step : {4, 2, 1}) {
-    const int parent = 2 * step;
-    const float band = static_cast<float>(step == 4 ? 0.0 : bandInVoxels[step] * voxel);
-    tbb::parallel_for(tbb::blocked_range<int>(0, dims.z()), [&](const tbb::blocked_range<int>& r) {
-      for (int z = r.begin(); z != r.end(); ++z) {
-        if (z % step != 0) continue;
-        if (stop.load(std::memory_order_relaxed)) return;
-        if (progress.cancelled()) {
-          stop = true;
-          return;
-        }
-        for (int y = 0; y < dims.y(); y += step) {
-          for (int x = 0; x < dims.x(); x += step) {
-            const bool onParent = step < 4 && x % parent == 0 && y % parent == 0 && z % parent == 0;
-            if (onParent) continue;  // done by the coarser level
-            const V3 here = origin + voxel * V3(x, y, z);
-            if (step < 4) {
-              // The corners of the coarser cell round (x, y, z).
-              const int x0 = x / parent * parent, y0 = y / parent * parent,
-                        z0 = z / parent * parent;
-              const int xs[2] = {x0, x % parent ? x0 + parent : x0};
-              const int ys[2] = {y0, y % parent ? y0 + parent : y0};
-              const int zs[2] = {z0, z % parent ? z0 + parent : z0};
-              float bound = -1.0f, sign = 1.0f;
-              for (int k = 0; k < 8; ++k) {
-                const int cx = xs[k & 1], cy = ys[(k >> 1) & 1], cz = zs[(k >> 2) & 1];
-                const float v = values[index(cx, cy, cz)];
-                const float b =
-                    std::abs(v) -
-                    distance[(x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz)];
-                if (b > bound) {
-                  bound = b;
-                  sign = v < 0 ? -1.0f : 1.0f;
-                }
-              }
-              if (bound >= band) {
-                values[index(x, y, z)] = sign * bound;
-                continue;
-              }
-            }
-            values[index(x, y, z)] = static_cast<float>(shapeDistance(s, here));
-          }
-        }
-        const int done = ++planesDone;
-        if ((done & 7) == 0) progress.report(0.7 * double(done) / totalPlanes, "procedural bust");
-      }
-    });
-    if (stop) throw Cancelled();
-  }
+  const LevelContext level{s,        origin, voxel,      dims,       values.data(),
+                           progress, stop,   planesDone, totalPlanes};
+  sampleLevel<4>(level);
+  if (stop) throw Cancelled();
+  sampleLevel<2>(level);
+  if (stop) throw Cancelled();
+  sampleLevel<1>(level);
+  if (stop) throw Cancelled();
 
   ScalarGridView grid;
   grid.dims = dims;
