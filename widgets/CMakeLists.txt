@@ -63,7 +63,7 @@ target_link_libraries(headscan_widgets
     headscan::engine_compare headscan::engine_selection headscan::engine_print
     headscan::engine_fusion headscan::engine_robot headscan::devices_sim
   PRIVATE
-    ${VTK_LIBRARIES} headscan::devices_usb)
+    ${VTK_LIBRARIES} headscan::devices_usb headscan::devices_arduino)
 headscan_set_warnings(headscan_widgets)
 # VTK's object factories (OpenGL rendering, interactor styles) register
 # through generated init code; without it the render window has no backend.

@@ -40,10 +40,32 @@ UsbKind classifyUsb(std::uint16_t vendor, std::uint16_t product, QString* name) 
   return kind;
 }
 
+QString usbFailureText(usb::UsbScanFailure failure, const QString& libusb_error) {
+  switch (failure) {
+    case usb::UsbScanFailure::None:
+      break;
+    case usb::UsbScanFailure::NoUsbVisible:
+      return QCoreApplication::translate(
+          "UsbDevices",
+          "no USB bus is visible here (no /dev/bus/usb, e.g. inside a container without a USB "
+          "pass-through)");
+    case usb::UsbScanFailure::NoPermission:
+      return QCoreApplication::translate(
+          "UsbDevices",
+          "no permission to read /dev/bus/usb (add a udev rule or join the plugdev group)");
+    case usb::UsbScanFailure::LibusbError:
+      return QCoreApplication::translate("UsbDevices", "libusb failed with %1").arg(libusb_error);
+    case usb::UsbScanFailure::Exception:
+      return QCoreApplication::translate("UsbDevices", "the enumeration failed unexpectedly");
+  }
+  return QString();
+}
+
 UsbScan scanUsb() {
   const usb::UsbScan found = usb::scanUsb();
   UsbScan scan;
-  scan.error = QString::fromStdString(found.error);
+  scan.failure = found.failure;
+  scan.error = usbFailureText(found.failure, QString::fromStdString(found.libusb_error));
   for (const usb::UsbDevice& d : found.devices) {
     UsbDevice dev;
     dev.vendor = d.vendor;

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "devices/usb/usb_devices.h"
+
 namespace headscan::studio {
 
 enum class UsbKind { KinectV2, Arduino, DepthCamera, Other };
@@ -24,8 +26,14 @@ UsbKind classifyUsb(std::uint16_t vendor, std::uint16_t product, QString* name =
 
 struct UsbScan {
   std::vector<UsbDevice> devices;  // every device on the bus
-  QString error;  // non-empty when libusb could not enumerate (no USB in a container)
+  usb::UsbScanFailure failure = usb::UsbScanFailure::None;
+  /// Translated reason when libusb could not enumerate (empty when it could).
+  QString error;
 };
+
+/// The translated reason of a failure (context "UsbDevices"); empty for None.
+/// `libusb_error` is libusb's code name, shown as it is.
+QString usbFailureText(usb::UsbScanFailure failure, const QString& libusb_error = QString());
 
 /// Enumerates the bus (libusb_get_device_list). Never throws.
 UsbScan scanUsb();

@@ -43,15 +43,19 @@ std::string libusbMessage(int rc) {
   return libusb_strerror(static_cast<libusb_error>(rc));
 }
 
-/// Why libusb found no bus, in words a technician can act on.
-std::string explainFailure(const std::string& what, int rc) {
+/// Why libusb found no bus, in words a technician can act on, and as a code.
+std::string explainFailure(const std::string& what, int rc, UsbScan& scan) {
   std::string why = what + ": " + libusbMessage(rc);
   std::error_code ec;
-  if (!std::filesystem::exists("/dev/bus/usb", ec))
+  scan.libusb_error = libusb_error_name(rc);
+  scan.failure =
+      rc == LIBUSB_ERROR_ACCESS ? UsbScanFailure::NoPermission : UsbScanFailure::LibusbError;
+  if (!std::filesystem::exists("/dev/bus/usb", ec)) {
+    scan.failure = UsbScanFailure::NoUsbVisible;
     why +=
         " (no /dev/bus/usb: USB is not visible here, e.g. inside a container without "
         "--device or a USB pass-through)";
-  else if (rc == LIBUSB_ERROR_ACCESS)
+  } else if (rc == LIBUSB_ERROR_ACCESS)
     why += " (no permission on /dev/bus/usb: add a udev rule or run in the plugdev group)";
   return why;
 }
@@ -94,13 +98,13 @@ UsbScan scanUsb() noexcept {
   try {
     libusb_context* ctx = nullptr;
     if (const int rc = libusb_init(&ctx); rc != 0) {
-      scan.error = explainFailure("libusb_init", rc);
+      scan.error = explainFailure("libusb_init", rc, scan);
       return scan;
     }
     libusb_device** list = nullptr;
     const ssize_t n = libusb_get_device_list(ctx, &list);
     if (n < 0) {
-      scan.error = explainFailure("libusb_get_device_list", static_cast<int>(n));
+      scan.error = explainFailure("libusb_get_device_list", static_cast<int>(n), scan);
     } else {
       for (ssize_t i = 0; i < n; ++i) {
         libusb_device_descriptor d{};
@@ -118,14 +122,17 @@ UsbScan scanUsb() noexcept {
       libusb_free_device_list(list, 1);
       if (n == 0 && scan.error.empty()) {
         std::error_code ec;
-        if (!std::filesystem::exists("/dev/bus/usb", ec))
+        if (!std::filesystem::exists("/dev/bus/usb", ec)) {
+          scan.failure = UsbScanFailure::NoUsbVisible;
           scan.error =
               "libusb found no USB device and there is no /dev/bus/usb: USB is not visible "
               "here (e.g. inside a container)";
+        }
       }
     }
     libusb_exit(ctx);
   } catch (const std::exception& e) {
+    scan.failure = UsbScanFailure::Exception;
     scan.error = std::string("USB enumeration failed: ") + e.what();
   }
   return scan;

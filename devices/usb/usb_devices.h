@@ -33,8 +33,20 @@ struct UsbDevice {
 /// "UsbDevices"), so change them together with translations/.
 UsbKind classifyUsb(std::uint16_t vendor, std::uint16_t product, const char** name = nullptr);
 
+/// Why the bus could not be enumerated, for a GUI to say in its language.
+enum class UsbScanFailure {
+  None,
+  NoUsbVisible,  // no /dev/bus/usb (e.g. inside a container without a USB pass-through)
+  NoPermission,  // libusb was refused access to /dev/bus/usb
+  LibusbError,   // libusb failed otherwise (UsbScan::libusb_error names the code)
+  Exception,     // memory or another exception while enumerating
+};
+
 struct UsbScan {
   std::vector<UsbDevice> devices;  // every device on the bus, known or not
+  UsbScanFailure failure = UsbScanFailure::None;
+  /// libusb's name of the error code ("LIBUSB_ERROR_IO"), when failure is LibusbError.
+  std::string libusb_error;
   /// Non-empty when the bus could not be enumerated, saying why (libusb's
   /// message, and the likely cause: no /dev/bus/usb in a container).
   std::string error;

@@ -21,4 +21,4 @@ headscan_gui_test(studio_hausdorff_wizard_test SOURCES hausdorff_wizard_test.cpp
 headscan_gui_test(studio_head_crop_wizard_test SOURCES head_crop_wizard_test.cpp)
 headscan_gui_test(studio_scale_wizard_test SOURCES scale_wizard_test.cpp)
 headscan_gui_test(studio_live_scan_wizard_test SOURCES live_scan_wizard_test.cpp)
-headscan_gui_test(studio_device_robot_wizard_test SOURCES device_robot_wizard_test.cpp)
+headscan_gui_test(studio_device_robot_wizard_test SOURCES device_robot_wizard_test.cpp DEPS headscan::devices_emulated_board)

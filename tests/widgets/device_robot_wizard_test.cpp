@@ -1,11 +1,21 @@
 // The device check (USB classification of the hardware the paper uses, the
-// simulated devices always offered and passing their tests) and the robot
-// loop (13/16 rpm on the simulated robot: odometry and IMU paths, loop
-// closure after one turn, stop and emergency stop).
+// simulated devices always offered and passing their tests, the USB
+// failure said in the user's language, a robot board on a serial port
+// found and tested through the real driver against the emulated board on a
+// pty) and the robot loop (13/16 rpm on the simulated robot: the hardware
+// path is the engine's causal estimate and follows the truth, the plot is
+// fitted to it, one loop period on both pages, the closure at 360 degrees,
+// the buttons of each phase, stop and emergency stop).
 
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLocale>
+#include <QPushButton>
 #include <QTableWidget>
+#include <cmath>
+
+#include "devices/emulated_board/emulated_board.h"
+#include "engine/fusion/hardware_pose.h"
 
 #include "tests/widgets/gui_test.h"
 #include "widgets/document.h"
@@ -76,41 +86,226 @@ class DeviceRobotWizardTest : public QObject {
     QCOMPARE(settings_->depthDevice(), QStringLiteral("sim-kinect2"));
   }
 
+  void usbFailureIsSaidInTheUsersLanguage() {
+    const QString en = usbFailureText(usb::UsbScanFailure::NoUsbVisible);
+    QVERIFY(en.contains(QStringLiteral("/dev/bus/usb")));
+    QVERIFY(usbFailureText(usb::UsbScanFailure::None).isEmpty());
+    struct English {  // back to English however the test ends
+      ~English() { installLanguage(QStringLiteral("en")); }
+    } english;
+    for (const QString& code : {QStringLiteral("fr"), QStringLiteral("zh_CN")}) {
+      QVERIFY(installLanguage(code));
+      const QString t = usbFailureText(usb::UsbScanFailure::NoUsbVisible);
+      QVERIFY2(t != en, qPrintable(code));
+      QVERIFY(t.contains(QStringLiteral("/dev/bus/usb")));
+      QVERIFY(usbFailureText(usb::UsbScanFailure::NoPermission) !=
+              QStringLiteral("no permission to read /dev/bus/usb (add a udev rule or join the "
+                             "plugdev group)"));
+    }
+    installLanguage(QStringLiteral("en"));
+    // What the page says is the scan's own failure, translated.
+    const UsbScan scan = scanUsb();
+    QCOMPARE(scan.error, usbFailureText(scan.failure));
+  }
+
+  void deviceCheckTestsARobotBoardOnASerialPort() {
+    // The emulated board on a pty: the real driver (openSerialRobot) opens
+    // it, reads its Hello, asks its status and reads its streams.
+    emulated::EmulatedBoardOptions options;
+    options.link_path = (test::scratchDir("studio-devices-board") / "ttyEMU0").string();
+    options.run_s = 5;
+    emulated::EmulatedBoard board(options);
+    const QString port = QString::fromStdString(options.link_path);
+
+    std::unique_ptr<QWizard> base(
+        createWizard(QStringLiteral("device-check"), {&doc_, settings_.get(), &log_}, nullptr));
+    auto* w = qobject_cast<DeviceCheckWizard*>(base.get());
+    QVERIFY(w);
+    w->resize(1280, 800);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY(test::waitIdle(w->listPage()->tasks()));
+    w->listPage()->addSerialPort(port);
+    QVERIFY(test::waitIdle(w->listPage()->tasks()));
+    int row = -1;
+    for (int r = 0; r < int(w->devices.size()); ++r)
+      if (w->devices[std::size_t(r)].kind == DeviceEntry::SerialBoard &&
+          w->devices[std::size_t(r)].port == port)
+        row = r;
+    QVERIFY(row >= 3);  // after the simulated devices, which are always offered
+    QCOMPARE(w->devices[0].kind, DeviceEntry::SimKinect);
+    QVERIFY(w->listPage()->table()->item(row, 3)->text() == port);
+    // Only the board is tested.
+    QTableWidget* t = w->listPage()->table();
+    for (int r = 0; r < t->rowCount(); ++r)
+      t->item(r, 0)->setCheckState(r == row ? Qt::Checked : Qt::Unchecked);
+    test::saveScreenshot(w, QStringLiteral("device-check-3-serial-list"));
+    w->next();
+    QVERIFY(test::waitIdle(w->testPage()->tasks(), 60000));
+    QVERIFY2(w->testPage()->passed(row), qPrintable(log_.lines().join(QLatin1Char('\n'))));
+    const QString details = w->testPage()->table()->item(0, 2)->text();
+    QVERIFY2(details.contains(QString::fromStdString(options.board_id)), qPrintable(details));
+    // The board really streamed and drove: samples sent, the wheels turned, then stopped.
+    QVERIFY(board.sentImu().size() >= 25);
+    QVERIFY(!board.sentOdometry().empty());
+    QVERIFY(board.sentOdometry().back().sample.right_ticks > 0);
+    test::saveScreenshot(w, QStringLiteral("device-check-4-serial-tests"));
+    w->accept();
+    QCOMPARE(settings_->robotPort(), port);
+  }
+
   void robotLoopClosesAfterOneTurn() {
     std::unique_ptr<QWizard> base(
         createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
     auto* w = qobject_cast<RobotLoopWizard*>(base.get());
     QVERIFY(w);
+    w->settings().replay_speed = 0;  // the test steps the replay itself
     w->resize(1280, 800);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
     QVERIFY(w->setupPage()->isComplete());
-    QVERIFY(w->setupPage()->summary()->text().contains(
-        QStringLiteral("127")));              // the design's loop period
+    const double period = loopPeriodS(w->settings());
+    QVERIFY(std::abs(period - 127.3) < 0.1);  // the design's loop period
+    const QString periodText = w->locale().toString(period, 'f', 1);
+    QVERIFY2(w->setupPage()->summary()->text().contains(periodText),
+             qPrintable(w->setupPage()->summary()->text()));
     w->setupPage()->leftRpm()->setValue(17);  // inner faster than outer
     QVERIFY(!w->setupPage()->isComplete());
     w->setupPage()->leftRpm()->setValue(13);
     test::saveScreenshot(w, QStringLiteral("robot-loop-1-setup"));
     w->next();
     auto* run = w->runPage();
+    auto* finish = w->button(QWizard::FinishButton);
+    // Before the start: only Start.
+    QCOMPARE(run->phase(), RobotLoopRunPage::Phase::Idle);
+    QVERIFY(run->startButton()->isEnabled());
+    QVERIFY(!run->stopButton()->isEnabled());
+    QVERIFY(!run->emergencyButton()->isEnabled());
+    QVERIFY(!finish->isEnabled());
     run->start();
+    QVERIFY(!run->startButton()->isEnabled());
     QVERIFY(test::waitIdle(run->tasks(), 300000));
-    run->stop();
-    QVERIFY(run->stopped());
+    QCOMPARE(run->phase(), RobotLoopRunPage::Phase::Running);
+    // Running: Stop and the emergency stop.
+    QVERIFY(!run->startButton()->isEnabled());
+    QVERIFY(run->stopButton()->isEnabled());
+    QVERIFY(run->emergencyButton()->isEnabled());
+    QVERIFY(!finish->isEnabled());
     run->advance(30.0);
     QVERIFY(!run->loopClosed());
+    QVERIFY(run->plot()->pointCount(0) > 10);
     QVERIFY(run->plot()->pointCount(1) > 10);
     QVERIFY(run->plot()->pointCount(2) > 10);
+    // One loop period on both pages.
+    QVERIFY2(run->statusLabel()->text().contains(periodText),
+             qPrintable(run->statusLabel()->text()));
+    // The robot has turned about 85 degrees, and the hardware path with it.
+    QVERIFY2(std::abs(run->turnedDegrees() - 30.0 / period * 360) < 3,
+             qPrintable(QString::number(run->turnedDegrees())));
+    QVERIFY2(run->hardwareError() < 0.03, qPrintable(QString::number(run->hardwareError())));
+    // The plotted hardware path is the causal estimator's on the samples
+    // received so far (none after 30 s).
+    const RobotRun& r = *run->run();
+    std::vector<ImuSample> imu;
+    std::vector<OdometrySample> odo;
+    for (const auto& x : r.imu)
+      if (x.t <= run->time()) imu.push_back(x);
+    for (const auto& x : r.odometry)
+      if (x.t <= run->time()) odo.push_back(x);
+    fusion::HardwarePoseOptions causal;
+    causal.mode = fusion::HardwarePoseMode::Causal;
+    const fusion::HardwarePoseEstimator so_far(r.manifest, imu, odo, causal);
+    const std::vector<QPointF> plotted = run->plot()->points(2);
+    const Pose T_wc = *so_far.poseAt(odo.back().t);
+    const fusion::RobotRig rig = fusion::RobotRig::fromJson(r.manifest.robot, "test");
+    const Eigen::Vector3d at_base = (T_wc * rig.T_base_camera.inverse()).translation();
+    QVERIFY2(std::hypot(plotted.back().x() - at_base.x(), plotted.back().y() - at_base.y()) < 1e-6,
+             qPrintable(QString::number(plotted.back().x() - at_base.x())));
+    // The plot holds every path and the planned circle, centred, equal axes.
+    QRectF data(QPointF(-run->plot()->extent(), -run->plot()->extent()),
+                QPointF(run->plot()->extent(), run->plot()->extent()));
+    for (int i = 0; i < 3; ++i)
+      for (const QPointF& q : run->plot()->points(i)) {
+        data = data.united(QRectF(q, QSizeF(0, 0)));
+        const QPointF px = run->plot()->toPixel(q);
+        QVERIFY(run->plot()->rect().contains(px.toPoint()));
+      }
+    const QPointF c = run->plot()->toPixel(data.center());
+    QVERIFY(std::abs(c.x() - run->plot()->width() / 2.0) < 1.5);
+    QVERIFY(std::abs(c.y() - run->plot()->height() / 2.0) < 1.5);
     test::saveScreenshot(w, QStringLiteral("robot-loop-2-running"));
-    run->advance(200.0);  // to the end: a little more than one loop
-    QVERIFY2(run->loopClosed(), qPrintable(QString::number(run->gap())));
+    // Stopped: Start (resume) and Finish.
+    run->stop();
+    QVERIFY(run->stopped());
+    QCOMPARE(run->phase(), RobotLoopRunPage::Phase::Stopped);
+    QVERIFY(run->startButton()->isEnabled());
+    QVERIFY(!run->stopButton()->isEnabled());
+    QVERIFY(!run->emergencyButton()->isEnabled());
+    QVERIFY(finish->isEnabled());
+    const double at = run->time();
+    run->advance(10);  // nothing moves while stopped
+    QCOMPARE(run->time(), at);
+    run->start();
+    QCOMPARE(run->phase(), RobotLoopRunPage::Phase::Running);
+    run->advance(200.0);  // past one loop: the robot stops at the closure
+    QVERIFY2(run->loopClosed(), qPrintable(QString::number(run->turnedDegrees())));
+    QVERIFY2(run->turnedDegrees() >= 360 && run->turnedDegrees() < 361,
+             qPrintable(QString::number(run->turnedDegrees())));
+    QVERIFY2(run->gap() < 0.05, qPrintable(QString::number(run->gap())));
+    QVERIFY2(run->hardwareError() < 0.05, qPrintable(QString::number(run->hardwareError())));
+    // The wheels slip about 1 %: the full turn comes a little after the nominal period.
+    QVERIFY2(run->time() > period && run->time() < period * 1.03,
+             qPrintable(QString::number(run->time())));
+    QVERIFY(run->closureLabel()->text().contains(QStringLiteral("360")));
+    QVERIFY(run->startButton()->isEnabled());
+    QVERIFY(!run->stopButton()->isEnabled());
+    QVERIFY(!run->emergencyButton()->isEnabled());
+    QVERIFY(finish->isEnabled());
     test::saveScreenshot(w, QStringLiteral("robot-loop-3-closed"));
+    // Again from the start; an emergency stop ends it for good.
+    run->start();
+    QCOMPARE(run->phase(), RobotLoopRunPage::Phase::Running);
+    QVERIFY(run->time() < 1.0);
+    run->advance(10);
     run->emergencyStop();
     QVERIFY(run->emergency());
+    QVERIFY(!run->startButton()->isEnabled());
+    QVERIFY(!run->stopButton()->isEnabled());
+    QVERIFY(finish->isEnabled());
     const double t = run->time();
     run->start();  // refused after an emergency stop
     run->advance(5.0);
     QCOMPARE(run->time(), t);
+    test::saveScreenshot(w, QStringLiteral("robot-loop-4-emergency"));
+  }
+
+  void robotLoopInFrench() {
+    // The running and closed pages in French: decimal commas, the same period.
+    QVERIFY(installLanguage(QStringLiteral("fr")));
+    struct English {
+      ~English() { installLanguage(QStringLiteral("en")); }
+    } english;
+    std::unique_ptr<QWizard> base(
+        createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
+    auto* w = qobject_cast<RobotLoopWizard*>(base.get());
+    w->settings().replay_speed = 0;
+    w->resize(1280, 800);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY2(w->setupPage()->summary()->text().contains(QStringLiteral("127,3")),
+             qPrintable(w->setupPage()->summary()->text()));
+    w->next();
+    auto* run = w->runPage();
+    run->start();
+    QVERIFY(test::waitIdle(run->tasks(), 300000));
+    run->advance(30.0);
+    QVERIFY(run->statusLabel()->text().contains(QStringLiteral("127,3")));
+    test::saveScreenshot(w, QStringLiteral("robot-loop-2-running"));
+    run->advance(200.0);
+    QVERIFY(run->loopClosed());
+    test::saveScreenshot(w, QStringLiteral("robot-loop-3-closed"));
+    w->reject();
+    installLanguage(QStringLiteral("en"));
   }
 
   void screenshotsInFrenchAndChinese() {
@@ -119,7 +314,7 @@ class DeviceRobotWizardTest : public QObject {
           return createWizard(QStringLiteral("device-check"), {&doc_, settings_.get(), &log_},
                               nullptr);
         },
-        QStringLiteral("device-check"), 1);
+        QStringLiteral("device-check"), 2);
     test::saveWizardInLanguages(
         [&] {
           return createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_},

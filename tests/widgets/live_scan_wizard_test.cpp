@@ -1,10 +1,20 @@
 // The live scan wizard on the simulated Kinect v2: a short loop fused frame
-// by frame gives a mesh layer near the subject; Stop ends early and still
-// gives a mesh; cancelling keeps nothing.
+// by frame gives a mesh layer near the subject, with hardware poses from
+// the board's IMU and odometry through the causal estimator (never the
+// simulator's truth) and a trajectory that tracks; one progress figure,
+// one Cancel, buttons that fit their text; Stop ends early and still gives
+// a mesh; cancelling keeps nothing.
 
+#include <QAbstractButton>
+#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QUndoStack>
+#include <cmath>
+
+#include "engine/fusion/hardware_pose.h"
 
 #include "tests/widgets/gui_test.h"
 #include "widgets/document.h"
@@ -38,6 +48,51 @@ class LiveScanWizardTest : public QObject {
     return w;
   }
 
+  /// The fusion's hardware poses are the causal estimator's on the board's
+  /// samples received by each frame, and not the simulator's truth; the
+  /// fused trajectory still follows the truth.
+  void checkHardwarePoses(const LiveScanSettings& settings, const std::vector<ScanFrameLog>& log) {
+    QCOMPARE(int(log.size()), settings.frames);
+    // The same run, rebuilt here.
+    const sim::SimulationOptions options = simulationOptions(settings);
+    sim::SubjectChoice subject = sim::loadSubject(options);
+    const sim::ScanSimulation simulation(options, std::move(subject.mesh), subject.head_height_m,
+                                         subject.source);
+    const auto& imu = simulation.imu().samples;
+    const auto& odo = simulation.trajectory().odometry();
+    fusion::HardwarePoseOptions causal;
+    causal.mode = fusion::HardwarePoseMode::Causal;
+    int with_hardware = 0, apart_from_truth = 0;
+    double sq = 0;
+    for (const ScanFrameLog& f : log) {
+      QVERIFY(f.truth.has_value());
+      // What the board had sent by the frame's time, and nothing after it.
+      QVERIFY(f.imu_samples <= imu.size() && f.odometry_samples <= odo.size());
+      QVERIFY(f.imu_samples == 0 || imu[f.imu_samples - 1].t <= f.t);
+      QVERIFY(f.imu_samples == imu.size() || imu[f.imu_samples].t > f.t);
+      QVERIFY(f.odometry_samples == odo.size() || odo[f.odometry_samples].t > f.t);
+      const fusion::HardwarePoseEstimator so_far(
+          simulation.manifest(),
+          std::vector<ImuSample>(imu.begin(), imu.begin() + long(f.imu_samples)),
+          std::vector<OdometrySample>(odo.begin(), odo.begin() + long(f.odometry_samples)), causal);
+      const std::optional<Pose> expect = so_far.poseAt(f.t);
+      QCOMPARE(f.hardware.has_value(), expect.has_value());
+      if (f.hardware) {
+        ++with_hardware;
+        QVERIFY(translationDistanceBetween(*f.hardware, *expect) < 1e-9);
+        QVERIFY(rotationAngleBetween(*f.hardware, *expect) < 1e-9);
+        // Truth is millimetres away: the estimate's own error.
+        if (translationDistanceBetween(*f.hardware, *f.truth) > 1e-4) ++apart_from_truth;
+      }
+      sq += (f.fused.translation() - f.truth->translation()).squaredNorm();
+    }
+    QVERIFY(with_hardware >= int(log.size()) - 1);  // all but the first frame, before any sample
+    QVERIFY2(apart_from_truth >= with_hardware * 9 / 10,
+             qPrintable(QString::number(apart_from_truth)));
+    const double ate = std::sqrt(sq / double(log.size()));
+    QVERIFY2(ate < 0.02, qPrintable(QString::number(ate)));
+  }
+
  private slots:
   void initTestCase() {
     settings_ = std::make_unique<StudioSettings>(
@@ -55,9 +110,22 @@ class LiveScanWizardTest : public QObject {
     QVERIFY(!run->isComplete());
     QVERIFY(run->start());
     QTRY_VERIFY_WITH_TIMEOUT(run->framesShown() > 0, 120000);
+    // One progress figure (the loop covered) and one Cancel (the wizard's).
+    QVERIFY(!run->statusLabel()->text().contains(QLatin1Char('%')));
+    for (QAbstractButton* b : run->findChildren<QAbstractButton*>())
+      QVERIFY2(!b->isVisible() || !b->text().contains(QStringLiteral("Cancel")),
+               qPrintable(b->text()));
+    // The stop button is as wide as its text, enabled or not.
+    QVERIFY(run->stopButton()->isEnabled());
+    QVERIFY(run->stopButton()->width() >= run->stopButton()->sizeHint().width());
+    QVERIFY(run->stopButton()->width() < run->width() / 3);
     test::saveScreenshot(w, QStringLiteral("live-scan-2-running"));
     QVERIFY(test::waitIdle(run->tasks(), 600000));
     QVERIFY2(run->isComplete(), qPrintable(log_.lines().join(QLatin1Char('\n'))));
+    QVERIFY(!run->stopButton()->isEnabled());
+    QVERIFY(run->stopButton()->width() >= run->stopButton()->sizeHint().width());
+    QCOMPARE(run->coverageBar()->value(), 100);
+    checkHardwarePoses(w->settings(), run->frameLog());
     QVERIFY(w->mesh && w->mesh->faces.size() > 1000);
     // The bust stands on the scene's support: the mesh's extent is a head's, not a room's.
     const Vec3d size = w->mesh->bounds().size();
@@ -90,6 +158,17 @@ class LiveScanWizardTest : public QObject {
     QVERIFY(!w->mesh);
     w->reject();
     QCOMPARE(doc_.count(), layers);
+  }
+
+  void setupPageNumbersInFrench() {
+    QVERIFY(installLanguage(QStringLiteral("fr")));
+    std::unique_ptr<QWizard> holder(
+        createWizard(QStringLiteral("live-scan"), {&doc_, settings_.get(), &log_}, nullptr));
+    auto* w = qobject_cast<LiveScanWizard*>(holder.get());
+    QVERIFY2(w->setupPage()->voxelSpin()->text().contains(QStringLiteral("2,0")),
+             qPrintable(w->setupPage()->voxelSpin()->text()));
+    holder.reset();
+    installLanguage(QStringLiteral("en"));
   }
 
   void screenshotsInFrenchAndChinese() {

@@ -1,7 +1,10 @@
 #include "widgets/wizards/device_check_wizard.h"
 
+#include <QLocale>
+
 #include "widgets/log_widget.h"
 #include "widgets/studio_settings.h"
+#include "widgets/translations.h"
 #include "widgets/wizards/device_list_page.h"
 #include "widgets/wizards/device_test_page.h"
 
@@ -11,6 +14,8 @@ DeviceCheckWizard::DeviceCheckWizard(const StudioContext& context, QWidget* pare
     : QWizard(parent), context_(context) {
   setObjectName(QStringLiteral("deviceCheckWizard"));
   setWindowTitle(tr("Device check"));
+  // Numbers in the language's own form (a decimal comma in French).
+  setLocale(QLocale(installedLanguage()));
   list_ = new DeviceListPage(this);
   test_ = new DeviceTestPage(this);
   setPage(ListPage, list_);
@@ -28,6 +33,15 @@ void DeviceCheckWizard::accept() {
         test_->passed(row)) {
       context_.settings->setDepthDevice(d.id);
       context_.log->info(tr("Depth camera: %1").arg(d.name));
+      break;
+    }
+  }
+  // The first robot board that answered becomes the robot's port.
+  for (int row : chosen) {
+    const DeviceEntry& d = devices[std::size_t(row)];
+    if (d.kind == DeviceEntry::SerialBoard && test_->passed(row)) {
+      context_.settings->setRobotPort(d.port);
+      context_.log->info(tr("Robot board: %1").arg(d.port));
       break;
     }
   }

@@ -1,8 +1,11 @@
 #pragma once
 // Device check wizard: what is attached (USB enumeration: Kinect v2,
-// Arduino boards, other depth cameras) plus the simulated devices, which
-// are always offered; then a test of each chosen device (a depth frame
-// arrives, the composite sensor streams, the robot answers).
+// Arduino boards, other depth cameras; the serial ports an Arduino board
+// may be on, devices/arduino findArduinoPorts, and any port the technician
+// adds) plus the simulated devices, which are always offered; then a test
+// of each chosen device (a depth frame arrives, the composite sensor
+// streams, the robot answers: a board on a serial port is opened with
+// openSerialRobot, asked for its status and driven for half a second).
 
 #include <QWizard>
 #include <vector>
@@ -17,10 +20,11 @@ class DeviceTestPage;
 
 /// One row of the device list.
 struct DeviceEntry {
-  enum Kind { SimKinect, SimSensor, SimRobot, Usb } kind = Usb;
+  enum Kind { SimKinect, SimSensor, SimRobot, Usb, SerialBoard } kind = Usb;
   QString name;
-  QString id;  // "sim-kinect2", "usb:045e:02c4@1.4"
+  QString id;  // "sim-kinect2", "usb:045e:02c4@1.4", "serial:/dev/ttyACM0"
   UsbDevice usb;
+  QString port;  // SerialBoard: the device path
 };
 
 class DeviceCheckWizard : public QWizard {

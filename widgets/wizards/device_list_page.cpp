@@ -1,11 +1,16 @@
 #include "widgets/wizards/device_list_page.h"
 
+#include <QFileInfo>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "devices/arduino/serial_robot.h"
+#include "widgets/studio_settings.h"
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
 #include "widgets/wizards/device_check_wizard.h"
@@ -21,6 +26,8 @@ QString kindName(const DeviceEntry& d) {
       return DeviceListPage::tr("Composite sensor (simulated)");
     case DeviceEntry::SimRobot:
       return DeviceListPage::tr("Robot (simulated)");
+    case DeviceEntry::SerialBoard:
+      return DeviceListPage::tr("Robot board (serial port)");
     case DeviceEntry::Usb:
       break;
   }
@@ -36,6 +43,11 @@ QString kindName(const DeviceEntry& d) {
   }
   return DeviceListPage::tr("Other USB device");
 }
+/// What the worker finds: the USB bus and the serial ports.
+struct DeviceScan {
+  UsbScan usb;
+  QStringList ports;
+};
 }  // namespace
 
 DeviceListPage::DeviceListPage(DeviceCheckWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
@@ -47,9 +59,11 @@ DeviceListPage::DeviceListPage(DeviceCheckWizard* wizard) : QWizardPage(wizard),
   auto* layout = new QVBoxLayout(this);
   table_ = new QTableWidget(0, 4, this);
   table_->setObjectName(QStringLiteral("deviceTable"));
-  table_->setHorizontalHeaderLabels({tr("Device"), tr("Kind"), tr("USB id"), tr("Bus / address")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Device"), tr("Kind"), tr("USB id"), tr("Bus / address or port")});
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
-  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  for (int c = 1; c < 4; ++c)
+    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
   table_->verticalHeader()->setVisible(false);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -57,10 +71,25 @@ DeviceListPage::DeviceListPage(DeviceCheckWizard* wizard) : QWizardPage(wizard),
   note_ = new QLabel(this);
   note_->setWordWrap(true);
   layout->addWidget(note_);
+  // A board the scan cannot see by its USB vendor (another bridge, a pty):
+  // its serial port typed in.
+  auto* row = new QHBoxLayout();
+  row->addWidget(new QLabel(tr("Robot board on serial port:"), this));
+  port_ = new QLineEdit(this);
+  port_->setObjectName(QStringLiteral("serialPort"));
+  port_->setPlaceholderText(QStringLiteral("/dev/ttyACM0"));
+  row->addWidget(port_, 1);
+  auto* add = new QPushButton(tr("Add"), this);
+  add->setObjectName(QStringLiteral("addSerialPort"));
+  row->addWidget(add);
   auto* again = new QPushButton(tr("Scan again"), this);
-  layout->addWidget(again, 0, Qt::AlignLeft);
+  row->addWidget(again);
+  layout->addLayout(row);
   layout->addWidget(new TaskStatus(tasks_, this));
   connect(again, &QPushButton::clicked, this, &DeviceListPage::rescan);
+  connect(add, &QPushButton::clicked, this, [this] { addSerialPort(port_->text().trimmed()); });
+  connect(port_, &QLineEdit::returnPressed, this,
+          [this] { addSerialPort(port_->text().trimmed()); });
   connect(tasks_, &TaskRunner::finished, this, &QWizardPage::completeChanged);
   connect(table_, &QTableWidget::itemChanged, this, &QWizardPage::completeChanged);
 }
@@ -69,22 +98,57 @@ void DeviceListPage::initializePage() {
   rescan();
 }
 
+void DeviceListPage::addSerialPort(const QString& port) {
+  if (port.isEmpty()) return;
+  if (!extra_ports_.contains(port)) extra_ports_.append(port);
+  port_->clear();
+  rescan();
+}
+
 void DeviceListPage::rescan() {
-  tasks_->run<UsbScan>(
-      tr("Scanning USB"), [](const Progress&) { return scanUsb(); },
-      [this](UsbScan& scan) {
+  QStringList extra = extra_ports_;
+  // The board of the last passed test, while its port is there.
+  const QString last =
+      wizard_->context().settings ? wizard_->context().settings->robotPort() : QString();
+  if (!last.isEmpty() && QFileInfo::exists(last) && !extra.contains(last)) extra.append(last);
+  tasks_->run<DeviceScan>(
+      tr("Scanning USB and serial ports"),
+      [extra](const Progress&) {
+        DeviceScan scan;
+        scan.usb = scanUsb();
+        for (const std::string& p : findArduinoPorts())
+          scan.ports.append(QString::fromStdString(p));
+        for (const QString& p : extra)
+          if (!scan.ports.contains(p)) scan.ports.append(p);
+        return scan;
+      },
+      [this](DeviceScan& found) {
+        const UsbScan& scan = found.usb;
         auto& list = wizard_->devices;
         list.clear();
-        list.push_back(
-            {DeviceEntry::SimKinect, tr("Simulated Kinect v2"), QStringLiteral("sim-kinect2"), {}});
+        list.push_back({DeviceEntry::SimKinect,
+                        tr("Simulated Kinect v2"),
+                        QStringLiteral("sim-kinect2"),
+                        {},
+                        {}});
         list.push_back({DeviceEntry::SimSensor,
                         tr("Simulated composite sensor (IMU, compass, encoders)"),
                         QStringLiteral("sim-sensor"),
+                        {},
                         {}});
         list.push_back({DeviceEntry::SimRobot,
                         tr("Simulated robot (13/16 rpm)"),
                         QStringLiteral("sim-robot"),
+                        {},
                         {}});
+        for (const QString& port : found.ports) {
+          DeviceEntry e;
+          e.kind = DeviceEntry::SerialBoard;
+          e.port = port;
+          e.name = tr("Robot board (%1)").arg(QFileInfo(port).fileName());
+          e.id = QStringLiteral("serial:") + port;
+          list.push_back(e);
+        }
         int known = 0;
         for (const UsbDevice& u : scan.devices) {
           DeviceEntry e;
@@ -119,16 +183,20 @@ void DeviceListPage::rescan() {
               r, 3,
               new QTableWidgetItem(d.kind == DeviceEntry::Usb
                                        ? QStringLiteral("%1 / %2").arg(d.usb.bus).arg(d.usb.address)
-                                       : QStringLiteral("—")));
+                                   : d.kind == DeviceEntry::SerialBoard ? d.port
+                                                                        : QStringLiteral("—")));
         }
+        const QString ports =
+            tr("%n serial port(s) that may be a robot board.", nullptr, int(found.ports.size()));
         if (!scan.error.isEmpty())
-          note_->setText(
-              tr("USB could not be enumerated (%1); only the simulated devices are offered.")
-                  .arg(scan.error));
+          note_->setText(tr("USB could not be enumerated (%1). %2 The simulated devices are "
+                            "always offered.")
+                             .arg(scan.error, ports));
         else
-          note_->setText(tr("%1 USB devices found, %2 of them known to headscan.")
-                             .arg(scan.devices.size())
-                             .arg(known));
+          note_->setText(tr("%n USB device(s) found, %1 of them known to headscan. %2", nullptr,
+                            int(scan.devices.size()))
+                             .arg(locale().toString(known))
+                             .arg(ports));
       });
 }
 

@@ -1,12 +1,17 @@
 #include "widgets/wizards/device_test_page.h"
 
 #include <QHeaderView>
+#include <QLocale>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <chrono>
 #include <memory>
+#include <thread>
 
+#include "devices/arduino/serial_robot.h"
 #include "devices/sim/simulator.h"
+#include "engine/core/error.h"
 #include "engine/robot/differential_drive.h"
 #include "widgets/log_widget.h"
 #include "widgets/task_runner.h"
@@ -18,14 +23,81 @@ namespace headscan::studio {
 namespace {
 struct TestResult {
   int row = 0;
+  bool tested = true;  // false: found, but nothing this build can test
   bool ok = false;
   QString message;
+  QString detail;  // for the log (the driver's own words), when it failed
 };
+
+QString boardState(const std::string& state) {
+  if (state == "idle") return DeviceTestPage::tr("idle");
+  if (state == "running") return DeviceTestPage::tr("running");
+  if (state == "emergency-stopped") return DeviceTestPage::tr("emergency-stopped");
+  if (state == "watchdog-stopped") return DeviceTestPage::tr("stopped by its watchdog");
+  return QString::fromStdString(state);
+}
+
+/// The robot board on `port` (devices/arduino): its Hello (board, protocol
+/// and firmware), a status reply, and the streams while the wheels turn at
+/// the paper's speeds for half a second. Throws InputError when the board
+/// cannot be opened or does not answer; Cancelled.
+TestResult testSerialBoard(const std::string& port, const QLocale& l, const Progress& progress) {
+  const double drive_s = 0.5;
+  TestResult r;
+  std::unique_ptr<RobotSource> source = openSerialRobot(port);
+  auto* robot = dynamic_cast<SerialRobot*>(source.get());
+  const nlohmann::json board = robot->sensorJson().value("board", nlohmann::json::object());
+  const nlohmann::json status = robot->status();
+  RobotSamples all;
+  robot->start(13.0, 16.0);
+  try {
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(drive_s));
+    while (std::chrono::steady_clock::now() < end) {
+      progress.checkCancelled();
+      RobotSamples s = robot->poll();
+      all.imu.insert(all.imu.end(), s.imu.begin(), s.imu.end());
+      all.odometry.insert(all.odometry.end(), s.odometry.begin(), s.odometry.end());
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (...) {
+    robot->emergencyStop();
+    throw;
+  }
+  robot->stop();
+  RobotSamples rest = robot->poll();
+  all.imu.insert(all.imu.end(), rest.imu.begin(), rest.imu.end());
+  all.odometry.insert(all.odometry.end(), rest.odometry.begin(), rest.odometry.end());
+  const auto ticks = [&](bool left) -> long long {
+    if (all.odometry.size() < 2) return 0;
+    return left ? all.odometry.back().left_ticks - all.odometry.front().left_ticks
+                : all.odometry.back().right_ticks - all.odometry.front().right_ticks;
+  };
+  // At 100 Hz and 50 Hz half a second gives about 50 and 25 samples; a
+  // loaded host may poll late, so ask for well over half of them.
+  r.ok = all.imu.size() >= 25 && all.odometry.size() >= 12 && ticks(true) > 0 && ticks(false) > 0;
+  r.message = DeviceTestPage::tr(
+                  "board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: "
+                  "%6 IMU and %7 odometry samples, wheels %8 / %9 ticks")
+                  .arg(QString::fromStdString(board.value("id", std::string("?"))))
+                  .arg(board.value("protocol_version", 0))
+                  .arg(QString::fromStdString(board.value("firmware", std::string("?"))))
+                  .arg(boardState(status.value("state", std::string("?"))))
+                  .arg(l.toString(drive_s, 'f', 1))
+                  .arg(all.imu.size())
+                  .arg(all.odometry.size())
+                  .arg(ticks(true))
+                  .arg(ticks(false));
+  return r;
+}
 }  // namespace
 
 DeviceTestPage::DeviceTestPage(DeviceCheckWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Device tests"));
-  setSubTitle(tr("Each device is asked for data: a depth frame, sensor samples, encoder counts."));
+  setSubTitle(
+      tr("Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot "
+         "board's wheels turn for half a second."));
   tasks_ = new TaskRunner(this);
   auto* layout = new QVBoxLayout(this);
   table_ = new QTableWidget(0, 3, this);
@@ -55,9 +127,11 @@ void DeviceTestPage::initializePage() {
     table_->setItem(i, 1, new QTableWidgetItem(tr("testing…")));
     table_->setItem(i, 2, new QTableWidgetItem());
   }
+  // Numbers in the wizard's language; the worker has no widget to ask.
+  const QLocale l = locale();
   tasks_->run<std::vector<TestResult>>(
       tr("Testing devices"),
-      [devices, chosen](const Progress& progress) {
+      [devices, chosen, l](const Progress& progress) {
         std::vector<TestResult> out;
         std::unique_ptr<sim::ScanSimulation> simulation;
         auto needSim = [&] {
@@ -91,9 +165,9 @@ void DeviceTestPage::initializePage() {
                 r.ok ? DeviceTestPage::tr("depth frame %1 × %2, %3% of pixels measured, %4 to %5 m")
                            .arg(frame->depth.width())
                            .arg(frame->depth.height())
-                           .arg(100.0 * valid / frame->depth.data.size(), 0, 'f', 1)
-                           .arg(lo, 0, 'f', 2)
-                           .arg(hi, 0, 'f', 2)
+                           .arg(l.toString(100.0 * valid / frame->depth.data.size(), 'f', 1))
+                           .arg(l.toString(lo, 'f', 2))
+                           .arg(l.toString(hi, 'f', 2))
                      : DeviceTestPage::tr("no depth frame arrived");
           } else if (d.kind == DeviceEntry::SimSensor) {
             needSim();
@@ -103,9 +177,9 @@ void DeviceTestPage::initializePage() {
             r.message =
                 r.ok ? DeviceTestPage::tr("%1 IMU samples at %2 Hz, |g| = %3 m/s², field %4 µT")
                            .arg(imu.size())
-                           .arg((imu.size() - 1) / span, 0, 'f', 1)
-                           .arg(imu.front().accel.norm(), 0, 'f', 2)
-                           .arg(imu.front().mag.norm(), 0, 'f', 1)
+                           .arg(l.toString((imu.size() - 1) / span, 'f', 1))
+                           .arg(l.toString(imu.front().accel.norm(), 'f', 2))
+                           .arg(l.toString(imu.front().mag.norm(), 'f', 1))
                      : DeviceTestPage::tr("the sensor sent no samples");
           } else if (d.kind == DeviceEntry::SimRobot) {
             needSim();
@@ -120,13 +194,23 @@ void DeviceTestPage::initializePage() {
                           "encoders answer: %1 / %2 ticks over %3 s; circle of %4 m at %5 / %6 rpm")
                           .arg(odo.back().left_ticks)
                           .arg(odo.back().right_ticks)
-                          .arg(traj.duration(), 0, 'f', 0)
-                          .arg(circleRadius(p.wheels, p.left_rpm, p.right_rpm), 0, 'f', 2)
+                          .arg(l.toString(traj.duration(), 'f', 0))
+                          .arg(l.toString(circleRadius(p.wheels, p.left_rpm, p.right_rpm), 'f', 2))
                           .arg(p.left_rpm)
                           .arg(p.right_rpm)
                     : DeviceTestPage::tr("the robot did not answer");
+          } else if (d.kind == DeviceEntry::SerialBoard) {
+            try {
+              r = testSerialBoard(d.port.toStdString(), l, progress);
+              r.row = chosen[i];
+            } catch (const InputError& e) {
+              r.ok = false;
+              r.message = DeviceTestPage::tr("the board did not answer (details in the log)");
+              r.detail = QString::fromUtf8(e.what());
+            }
           } else {
             r.ok = false;
+            r.tested = false;
             r.message = DeviceTestPage::tr(
                 "found on USB; this build has no live driver for it yet, so it cannot be "
                 "streamed (use the simulated devices)");
@@ -140,12 +224,19 @@ void DeviceTestPage::initializePage() {
         for (const TestResult& r : results) {
           passed_[r.row] = r.ok;
           const int i = int(std::find(chosen.begin(), chosen.end(), r.row) - chosen.begin());
-          auto* res = new QTableWidgetItem(r.ok ? tr("passed") : tr("not tested"));
-          res->setForeground(r.ok ? QColor(30, 132, 73) : QColor(185, 119, 14));
+          auto* res = new QTableWidgetItem(r.ok       ? tr("passed")
+                                           : r.tested ? tr("failed")
+                                                      : tr("not tested"));
+          res->setForeground(r.ok       ? QColor(30, 132, 73)
+                             : r.tested ? QColor(192, 57, 43)
+                                        : QColor(185, 119, 14));
           table_->setItem(i, 1, res);
           table_->setItem(i, 2, new QTableWidgetItem(r.message));
           wizard_->context().log->info(
               QStringLiteral("%1: %2").arg(table_->item(i, 0)->text(), r.message));
+          if (!r.detail.isEmpty())
+            wizard_->context().log->warning(
+                QStringLiteral("%1: %2").arg(table_->item(i, 0)->text(), r.detail));
         }
         table_->resizeRowsToContents();
       });

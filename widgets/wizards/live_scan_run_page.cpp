@@ -4,19 +4,20 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPointer>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <cmath>
-#include <set>
 
 #include "devices/sim/simulator.h"
 #include "engine/core/error.h"
+#include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/kinect_fusion.h"
 #include "engine/fusion/tsdf_volume.h"
 #include "widgets/log_widget.h"
 #include "widgets/task_runner.h"
-#include "widgets/task_status.h"
 #include "widgets/wizards/live_scan_wizard.h"
 
 namespace headscan::studio {
@@ -55,6 +56,13 @@ QImage modelImage(const fusion::PointMap& normals, const Pose& pose) {
 }
 }  // namespace
 
+namespace {
+struct ScanResult {
+  std::shared_ptr<TriangleMesh> mesh;
+  std::vector<ScanFrameLog> log;
+};
+}  // namespace
+
 LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Scanning"));
   setSubTitle(tr("Left: the depth image. Right: the model as fused so far, seen from the camera."));
@@ -82,23 +90,44 @@ LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), 
   images->addWidget(depth_, 1, 0);
   images->addWidget(model_, 1, 1);
   layout->addLayout(images, 1);
+  // One figure of progress: how much of the turn round the subject the
+  // camera has swept (the status line gives frames and rate, no percentage).
+  coverage_ = new QProgressBar(this);
+  coverage_->setObjectName(QStringLiteral("loopCoverage"));
+  coverage_->setRange(0, 100);
+  coverage_->setValue(0);
+  coverage_->setFormat(tr("Loop covered: %p%"));
+  layout->addWidget(coverage_);
   auto* bar = new QHBoxLayout();
   tracking_ = new QLabel(this);
   tracking_->setObjectName(QStringLiteral("trackingState"));
-  tracking_->setMinimumWidth(160);
   status_ = new QLabel(this);
   status_->setObjectName(QStringLiteral("scanStatus"));
+  status_->setWordWrap(true);
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   start_ = new QPushButton(tr("Start"), this);
+  start_->setObjectName(QStringLiteral("startScan"));
   stop_ = new QPushButton(tr("Stop and build the mesh"), this);
+  stop_->setObjectName(QStringLiteral("stopScan"));
   stop_->setEnabled(false);
+  // Buttons as wide as their text, whatever the language.
+  for (QPushButton* b : {start_, stop_})
+    b->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   bar->addWidget(tracking_);
   bar->addWidget(status_, 1);
   bar->addWidget(start_);
   bar->addWidget(stop_);
   layout->addLayout(bar);
-  layout->addWidget(new TaskStatus(tasks_, this));
+  truth_ = new QLabel(this);
+  truth_->setObjectName(QStringLiteral("scanTruth"));
+  truth_->setWordWrap(true);
+  truth_->setStyleSheet(QStringLiteral("QLabel { color: #5d6d7e; }"));
+  layout->addWidget(truth_);
   connect(start_, &QPushButton::clicked, this, [this] { start(); });
   connect(stop_, &QPushButton::clicked, this, &LiveScanRunPage::stop);
+  connect(tasks_, &TaskRunner::progressChanged, this, [this](double, const QString& stage) {
+    if (stage == QLatin1String("extracting the mesh")) status_->setText(tr("Building the mesh…"));
+  });
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
     status_->setText(tr("The scan failed: %1").arg(m));
     wizard_->context().log->error(tr("The scan failed: %1").arg(m));
@@ -114,8 +143,11 @@ LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), 
 
 void LiveScanRunPage::initializePage() {
   wizard_->mesh.reset();
+  log_.clear();
   status_->setText(tr("Press Start."));
   tracking_->clear();
+  truth_->clear();
+  coverage_->setValue(0);
 }
 
 void LiveScanRunPage::cleanupPage() {
@@ -140,21 +172,30 @@ bool LiveScanRunPage::start() {
   auto pending = preview_pending_;
   QPointer<LiveScanRunPage> self(this);
   shown_ = 0;
+  log_.clear();
   wizard_->mesh.reset();
   start_->setEnabled(false);
   stop_->setEnabled(true);
+  coverage_->setValue(0);
+  truth_->clear();
   status_->setText(tr("Preparing the simulator…"));
-  return tasks_->run<std::shared_ptr<TriangleMesh>>(
+  return tasks_->run<ScanResult>(
       tr("Scanning"),
       [settings, stopFlag, mutex, preview, pending, self](const Progress& progress) {
-        sim::SimulationOptions options;
-        options.scene = settings.seated ? sim::SceneKind::Seated : sim::SceneKind::Table;
-        options.frames = settings.frames;
-        options.seed = settings.seed;
+        const sim::SimulationOptions options = simulationOptions(settings);
         sim::SubjectChoice subject = sim::loadSubject(options, progress.sub(0, 0.05));
         sim::ScanSimulation simulation(options, std::move(subject.mesh), subject.head_height_m,
                                        subject.source);
         sim::SimulatedKinect camera(simulation);
+        // The board's streams as the simulator records them; a live robot
+        // delivers the same samples over its serial link as time passes.
+        const SessionManifest manifest = simulation.manifest();
+        const std::vector<ImuSample>& board_imu = simulation.imu().samples;
+        const std::vector<OdometrySample>& board_odometry = simulation.trajectory().odometry();
+        std::vector<ImuSample> imu;
+        std::vector<OdometrySample> odometry;
+        fusion::HardwarePoseOptions hardware_options;
+        hardware_options.mode = fusion::HardwarePoseMode::Causal;
         fusion::FusionParams params;
         params.volume.resolution = settings.resolution;
         params.volume.voxel_size_m = settings.voxel_mm / 1000.0;
@@ -166,8 +207,13 @@ bool LiveScanRunPage::start() {
         // ICP runs without the hardware prior.
         if (settings.icp_weight < 1.0) params.pose.prior_in_icp = false;
         fusion::KinectFusion kf(params, camera.intrinsics());
+        // Before the first samples the rig's start pose, as the estimator's world has it.
+        const fusion::RobotRig rig = fusion::RobotRig::fromJson(manifest.robot, "simulated robot");
+        kf.setInitialPose(fusion::cameraPoseOfBase(rig, rig.startPose()));
         const Eigen::Vector3d centre = simulation.scene().look_target;
-        std::set<int> sectors;
+        double first_angle = 0, angle = 0, swept = 0, truth_sq = 0;
+        int truth_n = 0;
+        ScanResult result;
         QElapsedTimer clock;
         clock.start();
         const int total = simulation.frameCount();
@@ -175,14 +221,37 @@ bool LiveScanRunPage::start() {
         while (auto frame = camera.next()) {
           progress.checkCancelled();
           if (stopFlag->load()) break;
-          if (done == 0 && frame->ground_truth) kf.setInitialPose(*frame->ground_truth);
-          // The simulator's hardware pose is its ground truth: the fusion
-          // still weighs it against ICP as it would IMU and odometry.
-          const fusion::FrameResult r =
-              kf.processFrame(frame->depth, frame->ground_truth, frame->index);
+          // The simulator's truth is taken off the frame before anything else sees it.
+          const std::optional<Pose> truth = std::move(frame->ground_truth);
+          frame->ground_truth.reset();
+          while (imu.size() < board_imu.size() && board_imu[imu.size()].t <= frame->t)
+            imu.push_back(board_imu[imu.size()]);
+          while (odometry.size() < board_odometry.size() &&
+                 board_odometry[odometry.size()].t <= frame->t)
+            odometry.push_back(board_odometry[odometry.size()]);
+          const fusion::HardwarePoseEstimator hardware(manifest, imu, odometry, hardware_options);
+          const std::optional<Pose> hardware_pose = hardware.poseAt(frame->t);
+          const fusion::FrameResult r = kf.processFrame(frame->depth, hardware_pose, frame->index);
           ++done;
+          ScanFrameLog entry;
+          entry.index = frame->index;
+          entry.t = frame->t;
+          entry.imu_samples = imu.size();
+          entry.odometry_samples = odometry.size();
+          entry.hardware = hardware_pose;
+          entry.fused = r.pose;
+          entry.truth = truth;
+          entry.state = static_cast<int>(r.record.state);
+          result.log.push_back(entry);
+          if (truth) {
+            truth_sq += (r.pose.translation() - truth->translation()).squaredNorm();
+            ++truth_n;
+          }
           const Eigen::Vector3d c = r.pose.translation() - centre;
-          sectors.insert(int(std::floor((std::atan2(c.y(), c.x()) + M_PI) / (M_PI / 18))) % 36);
+          const double a = std::atan2(c.y(), c.x());
+          if (done == 1) first_angle = angle = a;
+          angle += std::remainder(a - angle, 2 * M_PI);
+          swept = std::max(swept, std::abs(angle - first_angle));
           progress.sub(0.05, 0.95).report(double(done) / total, "fusing frames");
           // Only build images when the GUI has taken the previous ones.
           if (!pending->exchange(true)) {
@@ -193,7 +262,8 @@ bool LiveScanRunPage::start() {
             p.frames = total;
             p.fps = done / std::max(1e-3, clock.elapsed() / 1000.0);
             p.state = static_cast<int>(r.record.state);
-            p.coverage = sectors.size() / 36.0;
+            p.coverage = std::min(1.0, swept / (2 * M_PI));
+            p.truth_rms_m = truth_n > 0 ? std::sqrt(truth_sq / truth_n) : 0.0;
             {
               std::lock_guard lock(*mutex);
               *preview = std::move(p);
@@ -207,18 +277,19 @@ bool LiveScanRunPage::start() {
           }
         }
         progress.report(0.95, "extracting the mesh");
-        auto mesh = std::make_shared<TriangleMesh>(
+        result.mesh = std::make_shared<TriangleMesh>(
             fusion::extractMesh(kf.volume(), progress.sub(0.95, 1.0)));
-        if (mesh->empty())
+        if (result.mesh->empty())
           throw InputError(std::string("scan"), "the fused volume holds no surface");
-        return mesh;
+        return result;
       },
-      [this](std::shared_ptr<TriangleMesh>& mesh) {
-        wizard_->mesh = mesh;
+      [this](ScanResult& result) {
+        wizard_->mesh = result.mesh;
+        log_ = std::move(result.log);
         status_->setText(
-            tr("Done: %1 frames fused, mesh of %2 triangles. Finish adds it to the document.")
-                .arg(shown_)
-                .arg(mesh->faces.size()));
+            tr("Done: %n frame(s) fused, mesh of %1 triangles. Finish adds it to the document.",
+               nullptr, int(log_.size()))
+                .arg(locale().toString(qulonglong(result.mesh->faces.size()))));
       });
 }
 
@@ -243,11 +314,13 @@ void LiveScanRunPage::showPreview() {
       QStringLiteral(
           "QLabel { color: white; background: %1; padding: 3px 8px; border-radius: 3px; }")
           .arg(QString::fromLatin1(colours[s])));
-  status_->setText(tr("Frame %1 of %2 · %3 frames/s · loop covered %4%")
-                       .arg(p.frame)
-                       .arg(p.frames)
-                       .arg(p.fps, 0, 'f', 1)
-                       .arg(p.coverage * 100, 0, 'f', 0));
+  const QLocale l = locale();
+  status_->setText(tr("Frame %1 of %2 · %3 frames/s")
+                       .arg(l.toString(p.frame), l.toString(p.frames), l.toString(p.fps, 'f', 1)));
+  coverage_->setValue(int(std::lround(p.coverage * 100)));
+  truth_->setText(tr("Simulator truth (not used by the scan): camera position error so far %1 mm "
+                     "RMS.")
+                      .arg(l.toString(p.truth_rms_m * 1000, 'f', 1)));
 }
 
 }  // namespace headscan::studio

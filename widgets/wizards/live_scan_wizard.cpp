@@ -1,5 +1,10 @@
 #include "widgets/wizards/live_scan_wizard.h"
 
+#include <QLocale>
+
+#include "widgets/task_runner.h"
+#include "widgets/translations.h"
+
 #include "widgets/document.h"
 #include "widgets/log_widget.h"
 #include "widgets/undo_commands.h"
@@ -8,10 +13,20 @@
 
 namespace headscan::studio {
 
+sim::SimulationOptions simulationOptions(const LiveScanSettings& settings) {
+  sim::SimulationOptions options;
+  options.scene = settings.seated ? sim::SceneKind::Seated : sim::SceneKind::Table;
+  options.frames = settings.frames;
+  options.seed = settings.seed;
+  return options;
+}
+
 LiveScanWizard::LiveScanWizard(const StudioContext& context, QWidget* parent)
     : QWizard(parent), context_(context) {
   setObjectName(QStringLiteral("liveScanWizard"));
   setWindowTitle(tr("Live scan"));
+  // Numbers in the language's own form (a decimal comma in French).
+  setLocale(QLocale(installedLanguage()));
   setup_ = new LiveScanSetupPage(this);
   run_ = new LiveScanRunPage(this);
   setPage(SetupPage, setup_);
@@ -32,6 +47,11 @@ void LiveScanWizard::accept() {
     context_.log->info(tr("Scan added: %1 triangles").arg(mesh->faces.size()));
   }
   QWizard::accept();
+}
+
+void LiveScanWizard::reject() {
+  run_->tasks()->cancel();
+  QWizard::reject();
 }
 
 }  // namespace headscan::studio

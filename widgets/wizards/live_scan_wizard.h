@@ -1,14 +1,17 @@
 #pragma once
 // Live scan wizard: the depth camera (the simulated Kinect v2 today; live
 // devices when the devices layer has them) feeds KinectFusion frame by
-// frame (engine/fusion). The run page shows the depth image, the raycast of
-// the model from the current pose, frames per second, the tracking state
-// and how much of the loop is covered; Stop extracts the mesh, Finish adds
-// it as a layer.
+// frame (engine/fusion), with the hardware pose a live robot gives: the
+// board's IMU and odometry samples received so far through the engine's
+// causal HardwarePoseEstimator. The run page shows the depth image, the
+// raycast of the model from the current pose, frames per second, the
+// tracking state and how much of the loop is covered; Stop extracts the
+// mesh, Finish adds it as a layer.
 
 #include <QWizard>
 #include <memory>
 
+#include "devices/sim/simulator.h"
 #include "engine/core/mesh.h"
 #include "widgets/studio_context.h"
 
@@ -26,6 +29,10 @@ struct LiveScanSettings {
   std::uint64_t seed = 1;
 };
 
+/// The simulator's options for the settings (scene, frames, seed): the
+/// run page's scan and the tests' rebuilt copy of it are the same run.
+sim::SimulationOptions simulationOptions(const LiveScanSettings& settings);
+
 class LiveScanWizard : public QWizard {
   Q_OBJECT
  public:
@@ -39,6 +46,8 @@ class LiveScanWizard : public QWizard {
   /// The mesh of the last run (nullptr before one ends).
   std::shared_ptr<const TriangleMesh> mesh;
   void accept() override;
+  /// Cancels a running scan (nothing is kept) and closes.
+  void reject() override;
 
  private:
   StudioContext context_;

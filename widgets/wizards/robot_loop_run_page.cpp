@@ -2,12 +2,15 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "devices/sim/imu_sim.h"
 #include "devices/sim/robot_sim.h"
+#include "engine/core/error.h"
+#include "engine/fusion/hardware_pose.h"
 #include "widgets/log_widget.h"
 #include "widgets/path_plot.h"
 #include "widgets/task_runner.h"
@@ -16,30 +19,125 @@
 
 namespace headscan::studio {
 
-/// The simulated run: the robot's states and encoder counts, the IMU.
-struct RobotRun {
-  sim::RobotTrajectory trajectory;
-  std::vector<ImuSample> imu;
-  Eigen::Matrix3d mount = Eigen::Matrix3d::Identity();  // base <- camera rotation
-  double period_s = 0;
-};
+namespace {
+
+nlohmann::json poseRows(const Pose& T) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r)
+    rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
+  return rows;
+}
+
+/// Heading of a base rotation (world z up): the direction of its x axis.
+double headingOf(const Eigen::Matrix3d& R_world_base) {
+  return std::atan2(R_world_base(1, 0), R_world_base(0, 0));
+}
+
+double unwrapNear(double previous, double angle) {
+  return previous + std::remainder(angle - previous, 2 * M_PI);
+}
+
+/// Simulates the run (the board's samples) and what the page plots. The
+/// hardware path is the causal estimator's: its pose at t depends on the
+/// samples up to t only (tests/widgets checks it against an estimator built
+/// on the samples received so far), so building it once on the worker shows
+/// what a live robot would show sample by sample.
+std::shared_ptr<RobotRun> simulateRun(const RobotLoopSettings& s, const Progress& progress) {
+  sim::RobotParams params;
+  params.left_rpm = s.left_rpm;
+  params.right_rpm = s.right_rpm;
+  params.circle_radius_m = s.radius_m;
+  params.wheels = loopWheels(s);
+  auto run = std::make_shared<RobotRun>();
+  // The wheels slip about 1 %, so the full turn comes a little after the
+  // nominal period: drive long enough to reach it, and stop there.
+  const sim::RobotTrajectory traj = sim::simulateRobot(params, loopPeriodS(s) * 1.1, 1);
+  progress.checkCancelled();
+  const Pose mount =
+      sim::cameraMount(params, s.sensor_height_m, Eigen::Vector3d(0, 0, s.sensor_height_m));
+  const sim::ImuParams imu_params;
+  run->imu = sim::simulateImu(imu_params, traj, mount, 1).samples;
+  run->odometry = traj.odometry();
+  progress.checkCancelled();
+  // The manifest the simulator records (devices/sim ScanSimulation::manifest).
+  SessionManifest& m = run->manifest;
+  m.device = "sim-robot";
+  m.clock_offset_s = 0;
+  m.robot = params.toJson();
+  m.robot["sensor_height_m"] = s.sensor_height_m;
+  m.robot["T_base_camera"] = poseRows(mount);
+  m.sensor = {{"imu", imu_params.toJson()}, {"odometry", {{"rate_hz", params.control_rate_hz}}}};
+  fusion::HardwarePoseOptions options;
+  options.mode = fusion::HardwarePoseMode::Causal;
+  const fusion::HardwarePoseEstimator hardware(m, run->imu, run->odometry, options);
+  if (!hardware.available())
+    throw InputError(std::string("robot loop"), "the simulated robot gave no odometry");
+  const Pose base_of_camera = mount.inverse();
+
+  PlanarPose odo = traj.states().front().pose;
+  double psi0 = 0, psi = 0;
+  run->steps.reserve(run->odometry.size());
+  run->closure = run->odometry.size();
+  for (std::size_t j = 0; j < run->odometry.size(); ++j) {
+    const OdometrySample& o = run->odometry[j];
+    if (j > 0)
+      odo = integrateTicks(params.wheels, odo, o.left_ticks - run->odometry[j - 1].left_ticks,
+                           o.right_ticks - run->odometry[j - 1].right_ticks);
+    const std::optional<Pose> T_wc = hardware.poseAt(o.t);
+    if (!T_wc) break;
+    const Pose T_wb = *T_wc * base_of_camera;
+    const double heading = headingOf(T_wb.linear());
+    psi = j == 0 ? heading : unwrapNear(psi, heading);
+    if (j == 0) psi0 = psi;
+    const PlanarPose truth = traj.planarPose(o.t);
+    RobotRun::Step step;
+    step.t = o.t;
+    step.odometry = QPointF(odo.x, odo.y);
+    step.hardware = QPointF(T_wb.translation().x(), T_wb.translation().y());
+    step.truth = QPointF(truth.x, truth.y);
+    step.turned_rad = std::abs(psi - psi0);
+    run->steps.push_back(step);
+    if (step.turned_rad >= 2 * M_PI) {
+      run->closure = j;
+      break;  // the robot stops at the closure: nothing after it is replayed
+    }
+  }
+  return run;
+}
+
+std::vector<QPointF> prefix(const RobotRun& run, std::size_t n, QPointF RobotRun::Step::*field) {
+  std::vector<QPointF> out;
+  out.reserve(n);
+  for (std::size_t j = 0; j < n; ++j)
+    out.push_back(run.steps[j].*field);
+  return out;
+}
+
+double distance(const QPointF& a, const QPointF& b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+
+}  // namespace
 
 RobotLoopRunPage::RobotLoopRunPage(RobotLoopWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Driving the loop"));
-  setSubTitle(tr(
-      "Blue: odometry from the encoders. Orange: the IMU's heading with the odometry's distance. "
-      "Grey: the simulator's true path."));
+  setSubTitle(
+      tr("Blue: odometry from the encoders. Orange: the hardware pose (IMU attitude and odometry "
+         "distance) the reconstruction uses. Grey band: the simulator's true path."));
   tasks_ = new TaskRunner(this);
   auto* layout = new QHBoxLayout(this);
   plot_ = new PathPlot(this);
   layout->addWidget(plot_, 1);
   auto* side = new QVBoxLayout();
   start_ = new QPushButton(tr("Start"), this);
+  start_->setObjectName(QStringLiteral("startRobot"));
   stop_ = new QPushButton(tr("Stop"), this);
+  stop_->setObjectName(QStringLiteral("stopRobot"));
   estop_button_ = new QPushButton(tr("EMERGENCY STOP"), this);
   estop_button_->setObjectName(QStringLiteral("emergencyStop"));
   estop_button_->setStyleSheet(QStringLiteral(
-      "QPushButton { background: #c0392b; color: white; font-weight: bold; padding: 10px; }"));
+      "QPushButton { background: #c0392b; color: white; font-weight: bold; padding: 10px; }"
+      "QPushButton:disabled { background: #d9a19b; color: #f4e4e2; }"));
   estop_button_->setShortcut(QKeySequence(Qt::Key_Space));
   side->addWidget(start_);
   side->addWidget(stop_);
@@ -47,14 +145,25 @@ RobotLoopRunPage::RobotLoopRunPage(RobotLoopWizard* wizard) : QWizardPage(wizard
   closure_ = new QLabel(this);
   closure_->setObjectName(QStringLiteral("loopClosure"));
   closure_->setWordWrap(true);
-  closure_->setMinimumWidth(300);
   side->addWidget(closure_);
   status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("loopStatus"));
   status_->setWordWrap(true);
   side->addWidget(status_);
+  truth_ = new QLabel(this);
+  truth_->setObjectName(QStringLiteral("loopTruth"));
+  truth_->setWordWrap(true);
+  truth_->setStyleSheet(QStringLiteral("QLabel { color: #5d6d7e; }"));
+  side->addWidget(truth_);
   side->addWidget(new TaskStatus(tasks_, this));
   side->addStretch(1);
-  layout->addLayout(side);
+  // The side column holds wrapped text: wide enough for a line of a few
+  // words in any language, the rest to the plot.
+  auto* column = new QWidget(this);
+  column->setLayout(side);
+  column->setMinimumWidth(300);
+  column->setMaximumWidth(420);
+  layout->addWidget(column);
   timer_.setInterval(33);
   connect(&timer_, &QTimer::timeout, this,
           [this] { advance(wizard_->settings().replay_speed * 0.033); });
@@ -65,19 +174,29 @@ RobotLoopRunPage::RobotLoopRunPage(RobotLoopWizard* wizard) : QWizardPage(wizard
     status_->setText(tr("The robot could not start: %1").arg(m));
     wizard_->context().log->error(m);
   });
+  connect(tasks_, &TaskRunner::cancelled, this, [this] {
+    if (phase_ == Phase::Starting) setPhase(Phase::Idle);
+  });
+  connect(tasks_, &TaskRunner::failed, this, [this] {
+    if (phase_ == Phase::Starting) setPhase(Phase::Idle);
+  });
 }
 
 RobotLoopRunPage::~RobotLoopRunPage() = default;
 
 void RobotLoopRunPage::initializePage() {
+  timer_.stop();
   run_.reset();
   t_ = 0;
-  estop_ = false;
-  closed_ = false;
+  shown_ = 0;
   plot_->clear();
-  plot_->setExtent(wizard_->settings().radius_m * 1.4);
+  plot_->setExtent(wizard_->settings().radius_m * 1.15);
+  closure_->setStyleSheet(QString());
   closure_->setText(tr("Loop open"));
-  status_->setText(tr("Press Start."));
+  status_->setText(
+      tr("Press Start. One loop takes %1 s.").arg(locale().toString(loopPeriod(), 'f', 1)));
+  truth_->clear();
+  setPhase(Phase::Idle);
 }
 
 void RobotLoopRunPage::cleanupPage() {
@@ -85,130 +204,158 @@ void RobotLoopRunPage::cleanupPage() {
   tasks_->cancel();
 }
 
+bool RobotLoopRunPage::isComplete() const {
+  return phase_ == Phase::Stopped || phase_ == Phase::Closed || phase_ == Phase::Emergency;
+}
+
+double RobotLoopRunPage::loopPeriod() const {
+  return loopPeriodS(wizard_->settings());
+}
+
+void RobotLoopRunPage::setPhase(Phase phase) {
+  phase_ = phase;
+  start_->setEnabled(phase == Phase::Idle || phase == Phase::Stopped || phase == Phase::Closed);
+  start_->setText(phase == Phase::Stopped  ? tr("Resume")
+                  : phase == Phase::Closed ? tr("Drive the loop again")
+                                           : tr("Start"));
+  stop_->setEnabled(phase == Phase::Starting || phase == Phase::Running);
+  estop_button_->setEnabled(phase == Phase::Starting || phase == Phase::Running);
+  emit completeChanged();
+}
+
 void RobotLoopRunPage::start() {
-  if (estop_ || tasks_->busy()) return;
-  if (run_) {
+  if (!start_->isEnabled() || tasks_->busy()) return;
+  if (run_ && phase_ == Phase::Stopped) {
+    setPhase(Phase::Running);
+    timer_.start();
+    return;
+  }
+  if (run_ && phase_ == Phase::Closed) {
+    // Again from the start: the same run, replayed.
+    t_ = 0;
+    shown_ = 0;
+    setPhase(Phase::Running);
+    advance(0);
     timer_.start();
     return;
   }
   const RobotLoopSettings s = wizard_->settings();
+  setPhase(Phase::Starting);
+  status_->setText(tr("Starting the robot…"));
   tasks_->run<std::shared_ptr<RobotRun>>(
-      tr("Starting the robot"),
-      [s](const Progress& progress) {
-        sim::RobotParams params;
-        params.left_rpm = s.left_rpm;
-        params.right_rpm = s.right_rpm;
-        params.circle_radius_m = s.radius_m;
-        params.wheels.track_m = trackForRadius(s.radius_m, s.left_rpm, s.right_rpm);
-        auto run = std::make_shared<RobotRun>();
-        run->period_s = loopPeriod(params.wheels, s.left_rpm, s.right_rpm);
-        // A little more than one loop, as a scan drives past the start.
-        run->trajectory = sim::simulateRobot(params, run->period_s * 1.08, 1);
-        progress.checkCancelled();
-        const Pose mount =
-            sim::cameraMount(params, s.sensor_height_m, Eigen::Vector3d(0, 0, s.sensor_height_m));
-        run->mount = mount.linear();
-        run->imu = sim::simulateImu(sim::ImuParams{}, run->trajectory, mount, 1).samples;
-        return run;
-      },
+      tr("Starting the robot"), [s](const Progress& progress) { return simulateRun(s, progress); },
       [this](std::shared_ptr<RobotRun>& run) {
+        if (phase_ != Phase::Starting) return;  // stopped while starting
         run_ = run;
-        const auto& states = run_->trajectory.states();
-        start_pose_ = odo_pose_ = states.front().pose;
-        imu_heading_ = start_pose_.heading;
-        imu_pos_ = QPointF(start_pose_.x, start_pose_.y);
-        next_odo_ = next_imu_ = next_state_ = 0;
-        swept_ = 0;
-        odo_path_ = {imu_pos_};
-        imu_path_ = {imu_pos_};
-        true_path_ = {imu_pos_};
+        t_ = 0;
+        shown_ = 0;
+        setPhase(Phase::Running);
+        advance(0);
         timer_.start();
       });
 }
 
 void RobotLoopRunPage::stop() {
+  if (phase_ == Phase::Starting) {
+    tasks_->cancel();
+    setPhase(Phase::Idle);
+    return;
+  }
+  if (phase_ != Phase::Running) return;
   timer_.stop();
-  if (run_) status_->setText(tr("Stopped at %1 s.").arg(t_, 0, 'f', 1));
+  setPhase(Phase::Stopped);
+  refresh();
 }
 
 void RobotLoopRunPage::emergencyStop() {
+  if (phase_ != Phase::Starting && phase_ != Phase::Running) return;
   timer_.stop();
   tasks_->cancel();
-  estop_ = true;
-  start_->setEnabled(false);
+  setPhase(Phase::Emergency);
   closure_->setText(tr("EMERGENCY STOP: motors off. Close the wizard to reset."));
   closure_->setStyleSheet(
       QStringLiteral("QLabel { color: white; background: #c0392b; padding: 6px; }"));
-  wizard_->context().log->warning(tr("Robot emergency stop at %1 s").arg(t_, 0, 'f', 1));
+  wizard_->context().log->warning(
+      tr("Robot emergency stop at %1 s").arg(locale().toString(t_, 'f', 1)));
+}
+
+double RobotLoopRunPage::turnedDegrees() const {
+  if (!run_ || shown_ == 0) return 0;
+  return run_->steps[shown_ - 1].turned_rad * 180 / M_PI;
 }
 
 double RobotLoopRunPage::gap() const {
-  return std::hypot(odo_pose_.x - start_pose_.x, odo_pose_.y - start_pose_.y);
+  if (!run_ || shown_ == 0) return 0;
+  return distance(run_->steps[shown_ - 1].odometry, run_->steps.front().odometry);
+}
+
+double RobotLoopRunPage::hardwareError() const {
+  if (!run_ || shown_ == 0) return 0;
+  return distance(run_->steps[shown_ - 1].hardware, run_->steps[shown_ - 1].truth);
+}
+
+double RobotLoopRunPage::odometryError() const {
+  if (!run_ || shown_ == 0) return 0;
+  return distance(run_->steps[shown_ - 1].odometry, run_->steps[shown_ - 1].truth);
 }
 
 void RobotLoopRunPage::advance(double seconds) {
-  if (!run_ || estop_) return;
-  const auto& traj = run_->trajectory;
-  t_ = std::min(t_ + seconds, traj.duration());
-  const WheelGeometry& g = traj.params().wheels;
-  const auto& odo = traj.odometry();
-  // Odometry: exact-arc dead reckoning of the encoder counts (engine/robot).
-  while (next_odo_ < odo.size() && odo[next_odo_].t <= t_) {
-    if (next_odo_ > 0) {
-      const auto dl = odo[next_odo_].left_ticks - odo[next_odo_ - 1].left_ticks;
-      const auto dr = odo[next_odo_].right_ticks - odo[next_odo_ - 1].right_ticks;
-      const double before = odo_pose_.heading;
-      odo_pose_ = integrateTicks(g, odo_pose_, dl, dr);
-      swept_ += odo_pose_.heading - before;
-      // Closed once a full turn brings the robot back near its start; the
-      // run goes on past it, as a scan overlaps its first frames.
-      if (!closed_ && std::abs(swept_) >= 2 * M_PI && gap() < 0.10) closed_ = true;
-      // The IMU path: the gyro's heading, the encoders' distance.
-      const double d = 0.5 * (dl + dr) * g.metresPerTick();
-      imu_pos_ += QPointF(d * std::cos(imu_heading_), d * std::sin(imu_heading_));
-      odo_path_.emplace_back(odo_pose_.x, odo_pose_.y);
-      imu_path_.push_back(imu_pos_);
+  if (!run_ || phase_ != Phase::Running || run_->steps.empty()) return;
+  const auto& steps = run_->steps;
+  t_ = std::min(t_ + seconds, steps.back().t);
+  while (shown_ < steps.size() && steps[shown_].t <= t_ + 1e-9)
+    ++shown_;
+  if (shown_ == 0) shown_ = 1;
+  if (shown_ >= steps.size()) {
+    // The last step is the closure (the robot stops there) or the end of the run.
+    timer_.stop();
+    t_ = steps.back().t;
+    if (run_->closure < steps.size()) {
+      setPhase(Phase::Closed);
+      wizard_->context().log->info(
+          tr("Loop closed after %1 s, %2 cm from the start by odometry")
+              .arg(locale().toString(t_, 'f', 1), locale().toString(gap() * 100, 'f', 1)));
+    } else {
+      setPhase(Phase::Stopped);
     }
-    ++next_odo_;
   }
-  // Yaw rate about the floor's normal: the camera-frame gyro turned into the
-  // base frame (a rotation about z leaves the z component unchanged).
-  while (next_imu_ < run_->imu.size() && run_->imu[next_imu_].t <= t_) {
-    if (next_imu_ > 0) {
-      const double dt = run_->imu[next_imu_].t - run_->imu[next_imu_ - 1].t;
-      imu_heading_ += (run_->mount * run_->imu[next_imu_].gyro).z() * dt;
-    }
-    ++next_imu_;
-  }
-  const auto& states = traj.states();
-  while (next_state_ < states.size() && states[next_state_].t <= t_) {
-    if (next_state_ % 50 == 0)
-      true_path_.emplace_back(states[next_state_].pose.x, states[next_state_].pose.y);
-    ++next_state_;
-  }
-  if (t_ >= traj.duration()) timer_.stop();
   refresh();
 }
 
 void RobotLoopRunPage::refresh() {
-  plot_->setPath(0, tr("true path (simulator)"), QColor(150, 150, 150), true_path_);
-  plot_->setPath(1, tr("odometry"), QColor(41, 128, 185), odo_path_);
-  plot_->setPath(2, tr("IMU heading + odometry distance"), QColor(230, 126, 34), imu_path_);
-  const double deg = std::abs(swept_) * 180 / M_PI;
-  if (closed_) {
-    closure_->setText(tr("Loop closed: %1° turned, now %2 cm past the start")
-                          .arg(deg, 0, 'f', 0)
-                          .arg(gap() * 100, 0, 'f', 1));
+  if (!run_) return;
+  const QLocale l = locale();
+  // The truth first, as a wide band under the estimates, so both stay visible.
+  plot_->setPath(0, tr("true path (simulator)"), QColor(175, 175, 175, 170),
+                 prefix(*run_, shown_, &RobotRun::Step::truth), 7);
+  // Odometry wider than the hardware path over it: where they agree, blue edges the orange.
+  plot_->setPath(1, tr("odometry"), QColor(41, 128, 185),
+                 prefix(*run_, shown_, &RobotRun::Step::odometry), 4.5);
+  plot_->setPath(2, tr("IMU + odometry (hardware pose)"), QColor(230, 126, 34),
+                 prefix(*run_, shown_, &RobotRun::Step::hardware));
+  const double deg = turnedDegrees();
+  if (phase_ == Phase::Closed) {
+    closure_->setText(
+        tr("Loop closed: %1° turned in %2 s; the robot stopped %3 cm from its start.")
+            .arg(l.toString(deg, 'f', 0), l.toString(t_, 'f', 1), l.toString(gap() * 100, 'f', 1)));
     closure_->setStyleSheet(
         QStringLiteral("QLabel { color: white; background: #1e8449; padding: 6px; }"));
-  } else {
-    closure_->setText(tr("Loop open: %1° of 360° turned").arg(std::min(deg, 360.0), 0, 'f', 0));
+  } else if (phase_ != Phase::Emergency) {
+    closure_->setText(
+        tr("Loop open: %1° of 360° turned").arg(l.toString(std::min(deg, 360.0), 'f', 0)));
     closure_->setStyleSheet(QStringLiteral("QLabel { background: #f4d03f; padding: 6px; }"));
   }
-  status_->setText(tr("t = %1 s of %2 s · IMU heading drift %3°")
-                       .arg(t_, 0, 'f', 1)
-                       .arg(run_->trajectory.duration(), 0, 'f', 0)
-                       .arg((imu_heading_ - odo_pose_.heading) * 180 / M_PI, 0, 'f', 2));
+  if (phase_ == Phase::Closed)
+    status_->setText(tr("Planned loop: %1 s; driven: %2 s (the wheels slip a little on the floor).")
+                         .arg(l.toString(loopPeriod(), 'f', 1), l.toString(t_, 'f', 1)));
+  else
+    status_->setText((phase_ == Phase::Stopped ? tr("Stopped.") + QLatin1Char(' ') : QString()) +
+                     tr("t = %1 s of the %2 s loop")
+                         .arg(l.toString(t_, 'f', 1), l.toString(loopPeriod(), 'f', 1)));
+  truth_->setText(tr("Simulator truth (a real robot does not know it): odometry %1 cm off, "
+                     "IMU + odometry %2 cm off.")
+                      .arg(l.toString(odometryError() * 100, 'f', 1),
+                           l.toString(hardwareError() * 100, 'f', 1)));
 }
 
 }  // namespace headscan::studio

@@ -4,6 +4,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLocale>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -52,6 +53,15 @@ RobotLoopSetupPage::RobotLoopSetupPage(RobotLoopWizard* wizard)
   update();
 }
 
+RobotLoopSettings RobotLoopSetupPage::current() const {
+  RobotLoopSettings s = wizard_->settings();
+  s.radius_m = radius_->value();
+  s.left_rpm = left_->value();
+  s.right_rpm = right_->value();
+  s.sensor_height_m = height_->value();
+  return s;
+}
+
 void RobotLoopSetupPage::update() {
   ok_ = left_->value() < right_->value();
   if (!ok_) {
@@ -59,17 +69,15 @@ void RobotLoopSetupPage::update() {
         tr("The outer (right) wheel must turn faster than the inner one, or the robot does not "
            "circle."));
   } else {
-    WheelGeometry g;
-    g.track_m = trackForRadius(radius_->value(), left_->value(), right_->value());
-    const double period = loopPeriod(g, left_->value(), right_->value());
-    summary_->setText(tr("Axle track for this radius: %1 mm. One loop takes %2 s (%3 m driven); "
-                         "the encoders give "
-                         "%4 ticks per wheel turn, %5 mm of floor per tick.")
-                          .arg(g.track_m * 1000, 0, 'f', 1)
-                          .arg(period, 0, 'f', 1)
-                          .arg(2 * M_PI * radius_->value(), 0, 'f', 2)
-                          .arg(g.ticks_per_rev)
-                          .arg(g.metresPerTick() * 1000, 0, 'f', 3));
+    const RobotLoopSettings s = current();
+    const WheelGeometry g = loopWheels(s);
+    const QLocale l = locale();
+    summary_->setText(
+        tr("Axle track for this radius: %1 mm. One loop takes %2 s (%3 m driven); "
+           "the encoders give %4 ticks per wheel turn, %5 mm of floor per tick.")
+            .arg(l.toString(g.track_m * 1000, 'f', 1), l.toString(loopPeriodS(s), 'f', 1),
+                 l.toString(2 * M_PI * s.radius_m, 'f', 2), l.toString(g.ticks_per_rev),
+                 l.toString(g.metresPerTick() * 1000, 'f', 3)));
   }
   emit completeChanged();
 }
@@ -79,11 +87,7 @@ bool RobotLoopSetupPage::isComplete() const {
 }
 
 bool RobotLoopSetupPage::validatePage() {
-  auto& s = wizard_->settings();
-  s.radius_m = radius_->value();
-  s.left_rpm = left_->value();
-  s.right_rpm = right_->value();
-  s.sensor_height_m = height_->value();
+  if (ok_) wizard_->settings() = current();
   return ok_;
 }
 

@@ -3,12 +3,12 @@
 
 #include <QWizardPage>
 
+#include "widgets/wizards/robot_loop_wizard.h"
+
 class QDoubleSpinBox;
 class QLabel;
 
 namespace headscan::studio {
-
-class RobotLoopWizard;
 
 class RobotLoopSetupPage : public QWizardPage {
   Q_OBJECT
@@ -22,6 +22,8 @@ class RobotLoopSetupPage : public QWizardPage {
 
  private:
   void update();
+  /// The wizard's settings with this page's values.
+  RobotLoopSettings current() const;
   RobotLoopWizard* wizard_;
   QDoubleSpinBox* radius_;
   QDoubleSpinBox* left_;

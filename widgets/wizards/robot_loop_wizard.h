@@ -8,6 +8,7 @@
 
 #include <QWizard>
 
+#include "engine/robot/differential_drive.h"
 #include "widgets/studio_context.h"
 
 namespace headscan::studio {
@@ -21,6 +22,15 @@ struct RobotLoopSettings {
   double sensor_height_m = 1.1;
   double replay_speed = 20.0;  // simulated seconds per wall-clock second
 };
+
+/// The wheels of the settings: the default geometry with the axle track that
+/// makes the wheel speeds drive the circle's radius (engine/robot
+/// trackForRadius). @throws std::invalid_argument for equal speeds.
+WheelGeometry loopWheels(const RobotLoopSettings& s);
+/// Seconds of one loop at the settings' wheel speeds (engine/robot
+/// loopPeriod): the one figure the setup page announces and the run page
+/// counts against.
+double loopPeriodS(const RobotLoopSettings& s);
 
 class RobotLoopWizard : public QWizard {
   Q_OBJECT
