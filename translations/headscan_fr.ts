@@ -24,7 +24,7 @@
     </message>
     <message>
         <source>Robot board: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Carte du robot : %1</translation>
     </message>
 </context>
 <context>
@@ -99,44 +99,44 @@
     </message>
     <message>
         <source>Robot board (serial port)</source>
-        <translation type="unfinished"></translation>
+        <translation>Carte du robot (port série)</translation>
     </message>
     <message>
         <source>Bus / address or port</source>
-        <translation type="unfinished"></translation>
+        <translation>Bus / adresse ou port</translation>
     </message>
     <message>
         <source>Robot board on serial port:</source>
-        <translation type="unfinished"></translation>
+        <translation>Carte du robot sur le port série :</translation>
     </message>
     <message>
         <source>Add</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajouter</translation>
     </message>
     <message>
         <source>Scanning USB and serial ports</source>
-        <translation type="unfinished"></translation>
+        <translation>Recherche sur l&apos;USB et les ports série</translation>
     </message>
     <message>
         <source>Robot board (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Carte du robot (%1)</translation>
     </message>
     <message numerus="yes">
         <source>%n serial port(s) that may be a robot board.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n port série qui peut être une carte de robot.</numerusform>
+            <numerusform>%n ports série qui peuvent être une carte de robot.</numerusform>
         </translation>
     </message>
     <message>
         <source>USB could not be enumerated (%1). %2 The simulated devices are always offered.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;USB n&apos;a pas pu être énuméré (%1). %2 Les appareils simulés sont toujours proposés.</translation>
     </message>
     <message numerus="yes">
         <source>%n USB device(s) found, %1 of them known to headscan. %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n appareil USB trouvé, %1 connu de headscan. %2</numerusform>
+            <numerusform>%n appareils USB trouvés, dont %1 connus de headscan. %2</numerusform>
         </translation>
     </message>
 </context>
@@ -208,35 +208,35 @@
     </message>
     <message>
         <source>idle</source>
-        <translation type="unfinished"></translation>
+        <translation>au repos</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>en marche</translation>
     </message>
     <message>
         <source>emergency-stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>en arrêt d&apos;urgence</translation>
     </message>
     <message>
         <source>stopped by its watchdog</source>
-        <translation type="unfinished"></translation>
+        <translation>arrêtée par son chien de garde</translation>
     </message>
     <message>
         <source>board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks</source>
-        <translation type="unfinished"></translation>
+        <translation>carte %1, protocole %2, micrologiciel %3, état %4 ; en %5 s à 13 / 16 tr/min : %6 mesures IMU et %7 d&apos;odométrie, roues %8 / %9 impulsions</translation>
     </message>
     <message>
         <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot board&apos;s wheels turn for half a second.</source>
-        <translation type="unfinished"></translation>
+        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;une carte de robot tournent une demi-seconde.</translation>
     </message>
     <message>
         <source>the board did not answer (details in the log)</source>
-        <translation type="unfinished"></translation>
+        <translation>la carte n&apos;a pas répondu (détails dans le journal)</translation>
     </message>
     <message>
         <source>failed</source>
-        <translation type="unfinished"></translation>
+        <translation>échec</translation>
     </message>
 </context>
 <context>
@@ -414,12 +414,12 @@
         <translation>%1, non convergé</translation>
     </message>
     <message>
-        <source>RMS point-to-plane: %1 mm</source>
-        <translation>RMS point-plan : %1 mm</translation>
-    </message>
-    <message>
         <source>Pairs kept: %1 %</source>
         <translation>Paires conservées : %1 %</translation>
+    </message>
+    <message>
+        <source>RMS point-to-plane: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -628,6 +628,10 @@
             <numerusform>%n échantillon au-delà de la plage de couleurs (la dernière barre).</numerusform>
             <numerusform>%n échantillons au-delà de la plage de couleurs (la dernière barre).</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>&lt; %1 %</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -968,26 +972,26 @@
     </message>
     <message>
         <source>Loop covered: %p%</source>
-        <translation type="unfinished"></translation>
+        <translation>Tour couvert : %p %</translation>
     </message>
     <message>
         <source>Building the mesh…</source>
-        <translation type="unfinished"></translation>
+        <translation>Construction du maillage…</translation>
     </message>
     <message numerus="yes">
         <source>Done: %n frame(s) fused, mesh of %1 triangles. Finish adds it to the document.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Terminé : %n image fusionnée, maillage de %1 triangles. Terminer l&apos;ajoute au document.</numerusform>
+            <numerusform>Terminé : %n images fusionnées, maillage de %1 triangles. Terminer l&apos;ajoute au document.</numerusform>
         </translation>
     </message>
     <message>
         <source>Frame %1 of %2 · %3 frames/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Image %1 sur %2 · %3 images/s</translation>
     </message>
     <message>
         <source>Simulator truth (not used by the scan): camera position error so far %1 mm RMS.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vérité du simulateur (non utilisée par le scan) : erreur de position de la caméra jusqu&apos;ici %1 mm RMS.</translation>
     </message>
 </context>
 <context>
@@ -1073,6 +1077,11 @@
     <message>
         <source>error</source>
         <translation>erreur</translation>
+    </message>
+    <message>
+        <source>%1 %2: %3</source>
+        <extracomment>A log line: time, level, message (&quot;14:02:11 info: Saved bust&quot;).</extracomment>
+        <translation type="unfinished">%1 : %3 {1 %2:?}</translation>
     </message>
 </context>
 <context>
@@ -1514,7 +1523,7 @@
     <name>PathPlot</name>
     <message>
         <source>grid %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>grille de %1 m</translation>
     </message>
 </context>
 <context>
@@ -1730,51 +1739,51 @@
     </message>
     <message>
         <source>Blue: odometry from the encoders. Orange: the hardware pose (IMU attitude and odometry distance) the reconstruction uses. Grey band: the simulator&apos;s true path.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bleu : l&apos;odométrie des codeurs. Orange : la pose matérielle (attitude de l&apos;IMU et distance de l&apos;odométrie) qu&apos;utilise la reconstruction. Bande grise : le vrai trajet du simulateur.</translation>
     </message>
     <message>
         <source>Press Start. One loop takes %1 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Appuyez sur Démarrer. Un tour prend %1 s.</translation>
     </message>
     <message>
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>Reprendre</translation>
     </message>
     <message>
         <source>Drive the loop again</source>
-        <translation type="unfinished"></translation>
+        <translation>Refaire le tour</translation>
     </message>
     <message>
         <source>Starting the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrage du robot…</translation>
     </message>
     <message>
         <source>Loop closed after %1 s, %2 cm from the start by odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Boucle fermée après %1 s, à %2 cm du départ selon l&apos;odométrie</translation>
     </message>
     <message>
         <source>IMU + odometry (hardware pose)</source>
-        <translation type="unfinished"></translation>
+        <translation>IMU + odométrie (pose matérielle)</translation>
     </message>
     <message>
         <source>Loop closed: %1° turned in %2 s; the robot stopped %3 cm from its start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Boucle fermée : %1° parcourus en %2 s ; le robot s&apos;est arrêté à %3 cm de son départ.</translation>
     </message>
     <message>
         <source>Planned loop: %1 s; driven: %2 s (the wheels slip a little on the floor).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tour prévu : %1 s ; parcouru : %2 s (les roues glissent un peu sur le sol).</translation>
     </message>
     <message>
         <source>Stopped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêté.</translation>
     </message>
     <message>
         <source>t = %1 s of the %2 s loop</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 s sur un tour de %2 s</translation>
     </message>
     <message>
         <source>Simulator truth (a real robot does not know it): odometry %1 cm off, IMU + odometry %2 cm off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vérité du simulateur (inconnue d&apos;un vrai robot) : odométrie décalée de %1 cm, IMU + odométrie de %2 cm.</translation>
     </message>
 </context>
 <context>
@@ -2113,19 +2122,19 @@ La coque imprimable est mesurée une fois écrite.</translation>
     <name>UsbDevices</name>
     <message>
         <source>no USB bus is visible here (no /dev/bus/usb, e.g. inside a container without a USB pass-through)</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun bus USB n&apos;est visible ici (pas de /dev/bus/usb, par exemple dans un conteneur sans accès USB)</translation>
     </message>
     <message>
         <source>no permission to read /dev/bus/usb (add a udev rule or join the plugdev group)</source>
-        <translation type="unfinished"></translation>
+        <translation>pas le droit de lire /dev/bus/usb (ajoutez une règle udev ou rejoignez le groupe plugdev)</translation>
     </message>
     <message>
         <source>libusb failed with %1</source>
-        <translation type="unfinished"></translation>
+        <translation>libusb a échoué : %1</translation>
     </message>
     <message>
         <source>the enumeration failed unexpectedly</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;énumération a échoué de façon inattendue</translation>
     </message>
 </context>
 <context>

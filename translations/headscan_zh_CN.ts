@@ -24,7 +24,7 @@
     </message>
     <message>
         <source>Robot board: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人主板：%1</translation>
     </message>
 </context>
 <context>
@@ -99,42 +99,42 @@
     </message>
     <message>
         <source>Robot board (serial port)</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人主板（串口）</translation>
     </message>
     <message>
         <source>Bus / address or port</source>
-        <translation type="unfinished"></translation>
+        <translation>总线 / 地址或端口</translation>
     </message>
     <message>
         <source>Robot board on serial port:</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人主板所在串口：</translation>
     </message>
     <message>
         <source>Add</source>
-        <translation type="unfinished"></translation>
+        <translation>添加</translation>
     </message>
     <message>
         <source>Scanning USB and serial ports</source>
-        <translation type="unfinished"></translation>
+        <translation>正在扫描 USB 和串口</translation>
     </message>
     <message>
         <source>Robot board (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人主板（%1）</translation>
     </message>
     <message numerus="yes">
         <source>%n serial port(s) that may be a robot board.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个可能是机器人主板的串口。</numerusform>
         </translation>
     </message>
     <message>
         <source>USB could not be enumerated (%1). %2 The simulated devices are always offered.</source>
-        <translation type="unfinished"></translation>
+        <translation>无法枚举 USB（%1）。%2 模拟设备始终可用。</translation>
     </message>
     <message numerus="yes">
         <source>%n USB device(s) found, %1 of them known to headscan. %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>找到 %n 个 USB 设备，其中 %1 个为 headscan 所知。%2</numerusform>
         </translation>
     </message>
 </context>
@@ -206,35 +206,35 @@
     </message>
     <message>
         <source>idle</source>
-        <translation type="unfinished"></translation>
+        <translation>空闲</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>运行中</translation>
     </message>
     <message>
         <source>emergency-stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>紧急停止</translation>
     </message>
     <message>
         <source>stopped by its watchdog</source>
-        <translation type="unfinished"></translation>
+        <translation>被看门狗停止</translation>
     </message>
     <message>
         <source>board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks</source>
-        <translation type="unfinished"></translation>
+        <translation>主板 %1，协议 %2，固件 %3，状态 %4；以 13 / 16 转/分运行 %5 秒：%6 个 IMU 采样和 %7 个里程计采样，车轮 %8 / %9 个脉冲</translation>
     </message>
     <message>
         <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot board&apos;s wheels turn for half a second.</source>
-        <translation type="unfinished"></translation>
+        <translation>逐一向每个设备请求数据：一帧深度图、传感器采样、编码器计数。机器人主板的车轮会转动半秒。</translation>
     </message>
     <message>
         <source>the board did not answer (details in the log)</source>
-        <translation type="unfinished"></translation>
+        <translation>主板没有响应（详情见日志）</translation>
     </message>
     <message>
         <source>failed</source>
-        <translation type="unfinished"></translation>
+        <translation>失败</translation>
     </message>
 </context>
 <context>
@@ -410,12 +410,12 @@
         <translation>%1，未收敛</translation>
     </message>
     <message>
-        <source>RMS point-to-plane: %1 mm</source>
-        <translation>点到平面均方根：%1 毫米</translation>
-    </message>
-    <message>
         <source>Pairs kept: %1 %</source>
         <translation>保留的点对：%1%</translation>
+    </message>
+    <message>
+        <source>RMS point-to-plane: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -622,6 +622,10 @@
         <translation>
             <numerusform>%n 个样本超出颜色范围（最后一根柱）。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>&lt; %1 %</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -958,25 +962,25 @@
     </message>
     <message>
         <source>Loop covered: %p%</source>
-        <translation type="unfinished"></translation>
+        <translation>已覆盖一圈的 %p%</translation>
     </message>
     <message>
         <source>Building the mesh…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在构建网格…</translation>
     </message>
     <message numerus="yes">
         <source>Done: %n frame(s) fused, mesh of %1 triangles. Finish adds it to the document.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>完成：已融合 %n 帧，网格含 %1 个三角形。“完成”会把它加入文档。</numerusform>
         </translation>
     </message>
     <message>
         <source>Frame %1 of %2 · %3 frames/s</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 / %2 帧 · %3 帧/秒</translation>
     </message>
     <message>
         <source>Simulator truth (not used by the scan): camera position error so far %1 mm RMS.</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟器真值（扫描未使用）：迄今相机位置误差 %1 毫米（均方根）。</translation>
     </message>
 </context>
 <context>
@@ -1062,6 +1066,11 @@
     <message>
         <source>error</source>
         <translation>错误</translation>
+    </message>
+    <message>
+        <source>%1 %2: %3</source>
+        <extracomment>A log line: time, level, message (&quot;14:02:11 info: Saved bust&quot;).</extracomment>
+        <translation type="unfinished">%1：%3 {1 %2:?}</translation>
     </message>
 </context>
 <context>
@@ -1503,7 +1512,7 @@
     <name>PathPlot</name>
     <message>
         <source>grid %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>网格 %1 米</translation>
     </message>
 </context>
 <context>
@@ -1719,51 +1728,51 @@
     </message>
     <message>
         <source>Blue: odometry from the encoders. Orange: the hardware pose (IMU attitude and odometry distance) the reconstruction uses. Grey band: the simulator&apos;s true path.</source>
-        <translation type="unfinished"></translation>
+        <translation>蓝色：编码器里程计。橙色：重建所用的硬件位姿（IMU 姿态加里程计距离）。灰色带：模拟器的真实路径。</translation>
     </message>
     <message>
         <source>Press Start. One loop takes %1 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>请按「开始」。一圈需要 %1 秒。</translation>
     </message>
     <message>
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>继续</translation>
     </message>
     <message>
         <source>Drive the loop again</source>
-        <translation type="unfinished"></translation>
+        <translation>再跑一圈</translation>
     </message>
     <message>
         <source>Starting the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在启动机器人…</translation>
     </message>
     <message>
         <source>Loop closed after %1 s, %2 cm from the start by odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 秒后环路闭合，按里程计距起点 %2 厘米</translation>
     </message>
     <message>
         <source>IMU + odometry (hardware pose)</source>
-        <translation type="unfinished"></translation>
+        <translation>IMU + 里程计（硬件位姿）</translation>
     </message>
     <message>
         <source>Loop closed: %1° turned in %2 s; the robot stopped %3 cm from its start.</source>
-        <translation type="unfinished"></translation>
+        <translation>环路闭合：%2 秒内转过 %1°；机器人停在距起点 %3 厘米处。</translation>
     </message>
     <message>
         <source>Planned loop: %1 s; driven: %2 s (the wheels slip a little on the floor).</source>
-        <translation type="unfinished"></translation>
+        <translation>计划一圈：%1 秒；实际：%2 秒（车轮在地面上略有打滑）。</translation>
     </message>
     <message>
         <source>Stopped.</source>
-        <translation type="unfinished"></translation>
+        <translation>已停止。</translation>
     </message>
     <message>
         <source>t = %1 s of the %2 s loop</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 秒（一圈 %2 秒）</translation>
     </message>
     <message>
         <source>Simulator truth (a real robot does not know it): odometry %1 cm off, IMU + odometry %2 cm off.</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟器真值（真实机器人无从得知）：里程计偏差 %1 厘米，IMU + 里程计偏差 %2 厘米。</translation>
     </message>
 </context>
 <context>
@@ -2102,19 +2111,19 @@ The printable shell is measured when it is written.</source>
     <name>UsbDevices</name>
     <message>
         <source>no USB bus is visible here (no /dev/bus/usb, e.g. inside a container without a USB pass-through)</source>
-        <translation type="unfinished"></translation>
+        <translation>此处看不到 USB 总线（没有 /dev/bus/usb，例如在未直通 USB 的容器中）</translation>
     </message>
     <message>
         <source>no permission to read /dev/bus/usb (add a udev rule or join the plugdev group)</source>
-        <translation type="unfinished"></translation>
+        <translation>无权读取 /dev/bus/usb（请添加 udev 规则或加入 plugdev 组）</translation>
     </message>
     <message>
         <source>libusb failed with %1</source>
-        <translation type="unfinished"></translation>
+        <translation>libusb 出错：%1</translation>
     </message>
     <message>
         <source>the enumeration failed unexpectedly</source>
-        <translation type="unfinished"></translation>
+        <translation>枚举意外失败</translation>
     </message>
 </context>
 <context>
