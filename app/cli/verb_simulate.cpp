@@ -26,6 +26,11 @@ class SimulateVerb : public Verb {
     command.add_option("--subject", subject_,
                        "Mesh file of the subject (PLY, OBJ, STL, OFF; +Y up); default: the "
                        "built-in procedural bust");
+    command
+        .add_option("--subject-up", up_,
+                    "The file's up axis: y (default; front +z) or z (front +y, e.g. "
+                    "mannequin.ply)")
+        ->default_val("y");
     command.add_option("--subject-height", height_,
                        "Metres: the bust's chin-to-crown height (default 0.23), or a file's "
                        "full height (default 0.30)");
@@ -57,6 +62,11 @@ class SimulateVerb : public Verb {
       o.subject_file = subject_;
     }
     if (height_ >= 0) o.subject_height_m = height_;
+    if (up_ != "y" && up_ != "z")
+      throw InputError(std::string("--subject-up"), "must be y or z, got '" + up_ + "'");
+    if (up_ == "z" && subject_.empty())
+      throw InputError(std::string("--subject-up"), "applies to a --subject file");
+    o.subject_z_up = up_ == "z";
     if (frames_ < 0) throw InputError(std::string("--frames"), "must not be negative");
     o.frames = frames_;
     o.seed = seed_;
@@ -102,6 +112,7 @@ class SimulateVerb : public Verb {
   bool multipath_ = false;
   bool hair_ = false;
   bool head_only_ = false;
+  std::string up_ = "y";
   std::filesystem::path out_;
 };
 

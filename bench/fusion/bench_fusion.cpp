@@ -1,29 +1,36 @@
 // bench_fusion: the reconstruction's speed and accuracy, with the peers on
-// the same frames and volume, printed side by side in one run.
+// the same frames and volume, the ablation of the pose sources and every
+// target of issue #5 with met / NOT met, printed in one run.
 //
-//   bench_fusion [--quick] [--sessions-dir DIR | --session DIR ...] [--frames N]
-//                [--rows default,paper,icp,hardware,gt] [--peers all|opencv|open3d|none]
+//   bench_fusion [--quick] [--work DIR | --session DIR ...] [--frames N]
+//                [--rows default,paper,icp,hardware,gt] [--head-rows LIST]
+//                [--peers all|opencv|open3d|none] [--opencv-frames N]
 //                [--open3d-frames N] [--tum DIR|none] [--trajectory-csv DIR]
 //                [--params JSON]
 //
+// Without --session (the full run): simulated `table` scans (300 frames,
+// Kinect v2 noise, seed 1) made once into --work DIR (default: the build
+// tree's bench_fusion_data) and reused: the built-in bust; its head and
+// neck alone with dark hair (`headscan simulate --head-only --hair`,
+// devices/sim/hair.h: the session where ICP alone drifts round the back of
+// the head); the same head without hair (ICP only: the control); each real
+// head of ../shared/data/heads scaled to 0.23 m. Rows (--rows) on the bust
+// and the hair session: our default, the paper's 0.8/0.2 absolute blend,
+// ICP only (no hardware pose at all), hardware only, the ground-truth poses
+// (the floor set by the volume, the noise and the meshing); --head-rows on
+// the real heads (default: default,gt). On the bust also OpenCV's
+// KinectFusion parts assembled into the same loop (cv::kinfu::makeVolume
+// TSDF integrate + raycast, cv::rgbd::FastICPOdometry frame to model,
+// OpenCL off) and Open3D 0.16 (ScalableTSDFVolume + point-to-plane ICP, a
+// Python script), on their first frames (--opencv-frames, --open3d-frames).
+// Then the TUM fr3/teddy ATE. Rows go to stderr as they are measured; the
+// tables to stdout.
 // --params: FusionParams fields (the session JSON's form) over the defaults
 // for every row, e.g. '{"icp": {"finest_stride": 1}}', to try a variant.
 // ATE is the RMSE after the rigid alignment of the TUM tools (the world of
 // a reconstruction is fixed by its first pose); the surface errors are
 // measured after the same alignment; "ATE unaligned" is in the world the
 // first pose fixed.
-// Sessions: without --session, simulated `table` scans (300 frames, Kinect
-// v2 noise, seed 1) of the built-in bust and of each real head of
-// ../shared/data/heads scaled to 0.23 m, made once into DIR (default: the
-// build tree's bench_fusion_data). Rows per session (the ablation): our
-// default, the paper's 0.8/0.2 absolute blend, ICP only (no hardware pose
-// at all), hardware only, and the ground-truth poses (the floor set by the
-// volume, the noise and the meshing). On the first session also OpenCV's
-// KinectFusion parts assembled into the same loop (cv::kinfu::makeVolume
-// TSDF integrate + raycast, cv::rgbd::FastICPOdometry frame to model, OpenCL
-// off) and Open3D 0.16 (ScalableTSDFVolume + point-to-plane ICP, a Python
-// script). Then the TUM fr3/teddy ATE. --quick: the bust only, 60 frames,
-// the default, paper and ICP rows, the OpenCV peer, 60 TUM frames.
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/ocl.hpp>
@@ -43,6 +50,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "devices/sim/simulator.h"
@@ -60,6 +69,7 @@ struct Row {
   std::string name;
   double ms = NAN, filter = NAN, icp = NAN, integrate = NAN, raycast = NAN, cpu = NAN;
   int lost = -1;
+  double volume_mb = NAN;
   double ate_mm = NAN;            // after the rigid alignment (TUM's ATE)
   double ate_unaligned_mm = NAN;  // in the world the first pose fixed
   fusion::SurfaceAccuracy acc;
@@ -113,6 +123,7 @@ Row runOurs(const std::string& name, const Session& s, fusion::ReconstructionOpt
   row.raycast = r.median_stage_ms.raycast_ms;
   row.cpu = r.median_stage_ms.cpu_ms;
   row.lost = r.lost_frames;
+  row.volume_mb = r.volume_bytes / 1e6;
   if (placed) *placed = r.params.volume;
   if (poses) *poses = r.poses;
   evaluate(row, s, r.poses, r.mesh, r.params.volume);
@@ -344,57 +355,109 @@ const char* kHeader =
     "mm | ATE unaligned mm | mean mm | RMS mm | max mm |\n"
     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-void emit(const std::string& session, const Row& r) {
-  std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-              session.c_str(), r.name.c_str(), f1(r.ms).c_str(), f1(r.cpu).c_str(),
-              f1(r.filter).c_str(), f1(r.icp).c_str(), f1(r.integrate).c_str(),
-              f1(r.raycast).c_str(), r.lost >= 0 ? std::to_string(r.lost).c_str() : "-",
-              f2(r.ate_mm).c_str(), f2(r.ate_unaligned_mm).c_str(),
-              r.have_acc ? f2(r.acc.mean_m * 1000).c_str() : "-",
-              r.have_acc ? f2(r.acc.rms_m * 1000).c_str() : "-",
-              r.have_acc ? f2(r.acc.max_m * 1000).c_str() : "-");
+void emit(FILE* out, const std::string& session, const Row& r) {
+  std::fprintf(out, "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+               session.c_str(), r.name.c_str(), f1(r.ms).c_str(), f1(r.cpu).c_str(),
+               f1(r.filter).c_str(), f1(r.icp).c_str(), f1(r.integrate).c_str(),
+               f1(r.raycast).c_str(), r.lost >= 0 ? std::to_string(r.lost).c_str() : "-",
+               f2(r.ate_mm).c_str(), f2(r.ate_unaligned_mm).c_str(),
+               r.have_acc ? f2(r.acc.mean_m * 1000).c_str() : "-",
+               r.have_acc ? f2(r.acc.rms_m * 1000).c_str() : "-",
+               r.have_acc ? f2(r.acc.max_m * 1000).c_str() : "-");
   if (std::getenv("BENCH_FUSION_DETAIL") && r.have_acc)
-    std::printf(
+    std::fprintf(
+        out,
         "    recon->truth mean %.2f max %.2f mm, truth->recon mean %.2f max %.2f mm, worst "
         "at (%.3f, %.3f, %.3f)\n",
         r.acc.mean_reconstruction_to_truth_m * 1000, r.acc.max_reconstruction_to_truth_m * 1000,
         r.acc.mean_truth_to_reconstruction_m * 1000, r.acc.max_truth_to_reconstruction_m * 1000,
         r.acc.worst_point_m.x(), r.acc.worst_point_m.y(), r.acc.worst_point_m.z());
-  std::fflush(stdout);
+  if (!r.note.empty()) std::fprintf(out, "    (%s: %s)\n", r.name.c_str(), r.note.c_str());
+  std::fflush(out);
 }
 
-// The simulated sessions of the accuracy targets, made once with fixed seeds.
-std::vector<std::pair<std::string, fs::path>> benchSessions(const fs::path& dir, int frames,
-                                                            bool quick) {
-  std::vector<std::pair<std::string, fs::path>> out;
-  std::vector<std::pair<std::string, std::optional<fs::path>>> subjects = {{"bust", std::nullopt}};
+// A session of the full run: what it is and which rows run on it.
+struct BenchSession {
+  std::string name;
+  fs::path dir;
+  std::string role;  // "bust", "drift", "control", "head" or "given"
+};
+
+// The simulated sessions of the targets, made once with fixed seeds (seed 1,
+// `table` scene, Kinect v2 noise) into `dir` and reused: the built-in bust,
+// the bust with dark hair (hair.h: the session where ICP alone drifts), and
+// each real head of ../shared/data/heads scaled to 0.23 m. Written to a
+// temporary name and renamed, so a reader never sees half a session.
+std::vector<BenchSession> benchSessions(const fs::path& dir, int frames, bool quick) {
+  struct Spec {
+    std::string name, role;
+    std::optional<fs::path> file;
+    bool hair = false, head_only = false, z_up = false;
+  };
+  // The drift session is the bust's head and neck alone (a head model on the
+  // table, as the paper's standard head) with hair: with the shoulders in the
+  // volume their shape alone holds ICP's heading (ICP only: 2.6 mm ATE on
+  // the bust with hair); "head", the same head without hair, is the control.
+  std::vector<Spec> specs = {{"bust", "bust", std::nullopt, false, false},
+                             {"head-hair", "drift", std::nullopt, true, true},
+                             {"head", "control", std::nullopt, false, true}};
   if (!quick) {
     const fs::path heads = dataDir() / "heads";
-    for (const char* f : {"max-planck.obj", "igea.ply", "nefertiti-nefertitihack-lowres.obj",
-                          "demosthenes-low-res.obj", "mannequin.ply"}) {
-      std::string name = f;
-      name = name.substr(0, name.find_first_of(".-"));
-      subjects.emplace_back(name, heads / f);
-    }
+    for (const auto& [name, file] : std::vector<std::pair<std::string, std::string>>{
+             {"max-planck", "max-planck.obj"},
+             {"igea", "igea.ply"},
+             {"nefertiti", "nefertiti-nefertitihack-lowres.obj"},
+             {"demosthenes", "demosthenes-low-res.obj"},
+             {"mannequin-zup", "mannequin.ply"}})
+      // mannequin.ply is +Z up (the others +Y): "-zup" names the session
+      // made with --subject-up z (the one without lay on its back).
+      specs.push_back({name, "head", heads / file, false, false, name == "mannequin-zup"});
   }
-  for (const auto& [name, file] : subjects) {
-    const fs::path d = dir / (name + "_" + std::to_string(frames));
+  std::vector<BenchSession> out;
+  fs::create_directories(dir);
+  for (const Spec& sp : specs) {
+    const std::string base = frames == 300 ? sp.name : sp.name + "-f" + std::to_string(frames);
+    const fs::path d = dir / base;
     if (!fs::exists(d / "manifest.json")) {
-      std::cerr << "simulating a table scan of " << name << " (" << frames << " frames) into " << d
-                << "\n";
-      fs::remove_all(d);
+      std::fprintf(stderr, "simulating a table scan of %s (%d frames, seed 1%s%s) into %s\n",
+                   sp.name.c_str(), frames, sp.head_only ? ", --head-only" : "",
+                   sp.hair ? ", --hair" : "", d.string().c_str());
+      const fs::path tmp = dir / (".tmp-" + base + "-" + std::to_string(::getpid()));
+      fs::remove_all(tmp);
       sim::SimulationOptions so;
       so.frames = frames;
       so.seed = 1;
-      if (file) {
-        so.subject_file = *file;
+      so.hair.enabled = sp.hair;
+      so.bust_shoulders = !sp.head_only;
+      so.subject_z_up = sp.z_up;
+      if (sp.file) {
+        so.subject_file = *sp.file;
         so.subject_height_m = 0.23;
       }
-      sim::simulateSession(so, d);
+      sim::simulateSession(so, tmp);
+      std::error_code ec;
+      fs::rename(tmp, d, ec);
+      if (ec) fs::remove_all(tmp);  // another run made it meanwhile: use theirs
     }
-    out.emplace_back(name, d);
+    out.push_back({sp.name, d, sp.role});
   }
   return out;
+}
+
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+// "0.81 <= 1.0 met" / "1.20 <= 1.0 NOT met"; "-" when there is no figure.
+std::string target(double value, double limit, int digits = 2) {
+  if (!std::isfinite(value)) return "- (no figure)";
+  char b[96];
+  std::snprintf(b, sizeof b, "%.*f <= %g %s", digits, value, limit,
+                value <= limit ? "met" : "NOT met");
+  return b;
 }
 
 }  // namespace
@@ -402,82 +465,132 @@ std::vector<std::pair<std::string, fs::path>> benchSessions(const fs::path& dir,
 int main(int argc, char** argv) {
   std::vector<std::string> session_dirs;
   std::string peers = "all", rows_arg = "default,paper,icp,hardware,gt", tum;
-  std::string sessions_dir, csv_dir, params_json;
+  std::string head_rows_arg = "default,gt";
+  std::string work_dir, csv_dir, params_json;
   int frames = 300;
   bool quick = false;
-  // Open3D's hashed volume at 2 mm takes seconds a frame here: its row runs
-  // on the first frames only (its ATE and surface are then partial figures).
-  int open3d_frames = 20;
-  bool frames_given = false, rows_given = false, peers_given = false;
+  // Open3D's hashed volume at 2 mm takes seconds a frame here, OpenCV's
+  // loop over a second: their rows run on the first frames only (their ATE
+  // and surface are then partial figures, their speed is not).
+  int open3d_frames = 10;
+  int opencv_frames = 100;
+  bool frames_given = false, rows_given = false, peers_given = false, opencv_given = false;
+  const char* usage =
+      "usage: bench_fusion [--quick] [--work DIR | --session DIR ...] [--frames N]\n"
+      "                    [--rows default,paper,icp,hardware,gt] [--head-rows LIST]\n"
+      "                    [--peers all|opencv|open3d|none] [--opencv-frames N]\n"
+      "                    [--open3d-frames N] [--tum DIR|none] [--trajectory-csv DIR]\n"
+      "                    [--params JSON]\n"
+      "Without --session: simulates (once, cached in --work DIR) the bust, its head alone\n"
+      "with dark hair (the drift session: --head-only --hair) and without (ICP only, the\n"
+      "control) and the five real heads, 300 frames, seed 1; runs --rows on the bust and\n"
+      "the drift session, --head-rows (default: default,gt) on the heads, the peers on\n"
+      "the bust, TUM fr3/teddy; prints the speed, accuracy and ablation tables and each\n"
+      "target with met / NOT met. --quick: bust, drift session and control, 60 frames,\n"
+      "rows default,icp,hardware, the OpenCV peer on 30 frames, 60 TUM frames.\n";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--session" && i + 1 < argc) {
-      session_dirs.push_back(argv[++i]);
-    } else if (a == "--sessions-dir" && i + 1 < argc) {
-      sessions_dir = argv[++i];
-    } else if (a == "--frames" && i + 1 < argc) {
-      frames = std::atoi(argv[++i]);
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_fusion: %s needs a value\n%s", a.c_str(), usage);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--session") {
+      session_dirs.push_back(value());
+    } else if (a == "--work" || a == "--sessions-dir") {
+      work_dir = value();
+    } else if (a == "--frames") {
+      frames = std::atoi(value().c_str());
       frames_given = true;
-    } else if (a == "--rows" && i + 1 < argc) {
-      rows_arg = argv[++i];
+    } else if (a == "--rows") {
+      rows_arg = value();
       rows_given = true;
-    } else if (a == "--peers" && i + 1 < argc) {
-      peers = argv[++i];
+    } else if (a == "--head-rows") {
+      head_rows_arg = value();
+    } else if (a == "--peers") {
+      peers = value();
       peers_given = true;
-    } else if (a == "--open3d-frames" && i + 1 < argc) {
-      open3d_frames = std::atoi(argv[++i]);
-    } else if (a == "--tum" && i + 1 < argc) {
-      tum = argv[++i];
-    } else if (a == "--trajectory-csv" && i + 1 < argc) {
-      csv_dir = argv[++i];
-    } else if (a == "--params" && i + 1 < argc) {
-      params_json = argv[++i];
+    } else if (a == "--open3d-frames") {
+      open3d_frames = std::atoi(value().c_str());
+    } else if (a == "--opencv-frames") {
+      opencv_frames = std::atoi(value().c_str());
+      opencv_given = true;
+    } else if (a == "--tum") {
+      tum = value();
+    } else if (a == "--trajectory-csv") {
+      csv_dir = value();
+    } else if (a == "--params") {
+      params_json = value();
     } else if (a == "--quick") {
       quick = true;
     } else {
-      std::cerr << "usage: bench_fusion [--quick] [--sessions-dir DIR | --session DIR ...] "
-                   "[--frames N] [--rows default,paper,icp,hardware,gt] "
-                   "[--peers all|opencv|open3d|none] [--open3d-frames N] [--tum DIR|none] "
-                   "[--trajectory-csv DIR] [--params JSON]\n";
-      return 2;
+      std::fprintf(stderr, "%s", usage);
+      return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
   if (quick) {
     if (!frames_given) frames = 60;
-    if (!rows_given) rows_arg = "default,paper,icp";
+    if (!rows_given) rows_arg = "default,icp,hardware";
     if (!peers_given) peers = "opencv";
+    if (!opencv_given) opencv_frames = 30;
   }
   if (frames < 3) {
-    std::cerr << "bench_fusion: --frames must be at least 3\n";
+    std::fprintf(stderr, "bench_fusion: --frames must be at least 3\n");
+    return 2;
+  }
+  if (open3d_frames < 2 || opencv_frames < 2) {
+    std::fprintf(stderr, "bench_fusion: --open3d-frames and --opencv-frames must be at least 2\n");
+    return 2;
+  }
+  if (peers != "all" && peers != "opencv" && peers != "open3d" && peers != "none") {
+    std::fprintf(stderr, "bench_fusion: --peers must be all, opencv, open3d or none\n");
     return 2;
   }
   const std::vector<std::string> modes = splitList(rows_arg);
-  for (const std::string& m : modes) {
-    fusion::ReconstructionOptions probe;
-    if (!configure(m, probe)) {
-      std::cerr << "bench_fusion: unknown row '" << m << "' (default, paper, icp, hardware, gt)\n";
-      return 2;
+  const std::vector<std::string> head_modes = splitList(head_rows_arg);
+  for (const auto* list : {&modes, &head_modes})
+    for (const std::string& m : *list) {
+      fusion::ReconstructionOptions probe;
+      if (!configure(m, probe)) {
+        std::fprintf(stderr, "bench_fusion: unknown row '%s' (default, paper, icp, hardware, gt)\n",
+                     m.c_str());
+        return 2;
+      }
     }
-  }
   try {
+    const auto started = std::chrono::steady_clock::now();
+    const std::string load_start = loadAverage();
     const fs::path scratch = fs::path(HEADSCAN_BENCH_BUILD_DIR) / "bench_fusion_data";
     fs::create_directories(scratch);
     if (!csv_dir.empty()) fs::create_directories(csv_dir);
-    std::vector<std::pair<std::string, fs::path>> sessions;
+    std::vector<BenchSession> sessions;
     for (const std::string& d : session_dirs)
-      sessions.emplace_back(fs::path(d).filename().string(), d);
-    if (sessions.empty())
-      sessions =
-          benchSessions(sessions_dir.empty() ? scratch : fs::path(sessions_dir), frames, quick);
+      sessions.push_back({fs::path(d).filename().string(), d, "given"});
+    const bool full = sessions.empty();
+    if (full)
+      sessions = benchSessions(work_dir.empty() ? scratch : fs::path(work_dir), frames, quick);
 
-    std::printf("%s", kHeader);
-    std::vector<std::pair<std::string, Row>> summary;
+    // Every row as it is measured (stderr, so a long run shows its progress),
+    // then the tables.
+    std::fprintf(stderr, "%s", kHeader);
+    struct Result {
+      std::string session, role, mode;
+      Row row;
+    };
+    std::vector<Result> results;
+    std::vector<Row> peer_rows;
+    std::string bust_geometry;
     bool first_session = true;
-    for (const auto& [name, dir] : sessions) {
-      const Session s = Session::open(dir);
+    for (const BenchSession& bs : sessions) {
+      const Session s = Session::open(bs.dir);
       const int n = std::min(frames, s.frameCount());
       fusion::VolumeParams placed;
-      for (const std::string& m : modes) {
+      const std::vector<std::string> control_modes = {"icp"};
+      for (const std::string& m : bs.role == "head"      ? head_modes
+                                  : bs.role == "control" ? control_modes
+                                                         : modes) {
         fusion::ReconstructionOptions o;
         o.max_frames = n;
         if (!params_json.empty())
@@ -486,9 +599,9 @@ int main(int argc, char** argv) {
         std::map<int, Pose> poses;
         Row r = runOurs(modeName(m), s, o, &placed, &poses);
         if (!csv_dir.empty())
-          writeTrajectoryCsv(fs::path(csv_dir) / (name + "_" + m + ".csv"), s, poses);
-        emit(name, r);
-        if (m == "default") summary.emplace_back(name, r);
+          writeTrajectoryCsv(fs::path(csv_dir) / (bs.name + "_" + m + ".csv"), s, poses);
+        emit(stderr, bs.name, r);
+        results.push_back({bs.name, bs.role, m, r});
       }
       if (first_session) {
         // The peers start where we start and fuse into the same volume.
@@ -498,42 +611,178 @@ int main(int argc, char** argv) {
           fusion::ReconstructionOptions o;
           placed = fusion::placeVolume(s, o.params, first).volume;
         }
-        if (peers == "all" || peers == "opencv") emit(name, runOpenCv(s, placed, first, n));
-        if (peers == "all" || peers == "open3d")
-          emit(name, runOpen3d(s, fs::path(HEADSCAN_BENCH_SOURCE_DIR) / "open3d_peer.py", placed,
-                               first, std::min(n, open3d_frames), scratch));
-        std::printf("(%s: %d frames of %d x %d, volume %d^3 x %.1f mm)\n", name.c_str(), n,
-                    s.manifest().intrinsics.width, s.manifest().intrinsics.height,
-                    placed.resolution, placed.voxel_size_m * 1000);
+        if (peers == "all" || peers == "opencv") {
+          Row r = runOpenCv(s, placed, first, std::min(n, opencv_frames));
+          if (std::min(n, opencv_frames) < n)
+            r.name += ", first " + std::to_string(std::min(n, opencv_frames)) + " frames";
+          emit(stderr, bs.name, r);
+          peer_rows.push_back(r);
+        }
+        if (peers == "all" || peers == "open3d") {
+          Row r = runOpen3d(s, fs::path(HEADSCAN_BENCH_SOURCE_DIR) / "open3d_peer.py", placed,
+                            first, std::min(n, open3d_frames), scratch);
+          emit(stderr, bs.name, r);
+          peer_rows.push_back(r);
+        }
+        char g[200];
+        std::snprintf(g, sizeof g, "%s: %d frames of %d x %d, volume %d^3 x %.1f mm",
+                      bs.name.c_str(), n, s.manifest().intrinsics.width,
+                      s.manifest().intrinsics.height, placed.resolution,
+                      placed.voxel_size_m * 1000);
+        bust_geometry = g;
         first_session = false;
       }
     }
 
+    std::optional<Row> tum_row;
+    int tum_frames = 0;
     if (tum != "none") {
       const fs::path tum_dir = tum.empty() ? dataDir() / "rgbd" / "tum_fr3_teddy" : fs::path(tum);
       const Session t = Session::open(tum_dir);
       fusion::ReconstructionOptions o;
-      o.max_frames = quick ? std::min(60, t.frameCount()) : t.frameCount();
+      tum_frames = quick ? std::min(60, t.frameCount()) : t.frameCount();
+      o.max_frames = tum_frames;
       o.extract_mesh = false;
-      Row r = runOurs("headscan, our default (TUM, no IMU)", t, o);
-      emit("tum_fr3_teddy", r);
-      std::printf("(tum_fr3_teddy: %d frames of %d x %d, ATE after Horn alignment)\n", o.max_frames,
-                  t.manifest().intrinsics.width, t.manifest().intrinsics.height);
+      tum_row = runOurs("headscan, our default (TUM, no IMU)", t, o);
+      emit(stderr, "tum_fr3_teddy", *tum_row);
+    }
+    const double elapsed_min =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60;
+
+    // --- the tables ---
+    std::printf("bench_fusion: %s%s, load average %s at the start, %s at the end, %.1f min\n",
+                full ? (quick ? "quick run" : "full run") : "given sessions",
+                params_json.empty() ? "" : (", --params " + params_json).c_str(),
+                load_start.c_str(), loadAverage().c_str(), elapsed_min);
+    if (!bust_geometry.empty()) std::printf("(%s)\n", bust_geometry.c_str());
+
+    std::printf(
+        "\n## Speed (%s; ms/frame: median wall clock; CPU: processor time summed over "
+        "threads)\n\n",
+        sessions.front().name.c_str());
+    std::printf(
+        "| run | ms/frame | CPU ms/frame | filter | ICP | integrate | raycast | volume MB |\n"
+        "|---|---|---|---|---|---|---|---|\n");
+    const Row* ours_default = nullptr;
+    for (const Result& r : results)
+      if (r.session == sessions.front().name) {
+        std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", r.row.name.c_str(),
+                    f1(r.row.ms).c_str(), f1(r.row.cpu).c_str(), f1(r.row.filter).c_str(),
+                    f1(r.row.icp).c_str(), f1(r.row.integrate).c_str(), f1(r.row.raycast).c_str(),
+                    f1(r.row.volume_mb).c_str());
+        if (r.mode == "default") ours_default = &r.row;
+      }
+    const Row* fastest_peer = nullptr;
+    for (const Row& r : peer_rows) {
+      std::printf("| %s | %s | %s | - | %s | %s | %s | - |\n", r.name.c_str(), f1(r.ms).c_str(),
+                  f1(r.cpu).c_str(), f1(r.icp).c_str(), f1(r.integrate).c_str(),
+                  f1(r.raycast).c_str());
+      if (std::isfinite(r.ms) && (!fastest_peer || r.ms < fastest_peer->ms)) fastest_peer = &r;
     }
 
     std::printf(
-        "\nsummary, our default (targets: mean <= 1.0, RMS <= 1.5, max <= 6 mm, ATE <= 3 "
-        "mm, median <= 33 ms/frame):\n");
-    for (const auto& [name, r] : summary)
-      std::printf("  %-12s ATE %s mm, surface %s / %s / %s mm, %s ms/frame (%s CPU), lost %d\n",
-                  name.c_str(), f2(r.ate_mm).c_str(),
+        "\n## Accuracy and trajectory (surface: mean / RMS / max mm, two-sided, within "
+        "2 cm of the subject; ATE after Horn alignment)\n\n");
+    std::printf(
+        "| session | run | lost | ATE mm | ATE unaligned mm | mean mm | RMS mm | max mm |\n"
+        "|---|---|---|---|---|---|---|---|\n");
+    for (const Result& r : results)
+      std::printf("| %s | %s | %d | %s | %s | %s | %s | %s |\n", r.session.c_str(),
+                  r.row.name.c_str(), r.row.lost, f2(r.row.ate_mm).c_str(),
+                  f2(r.row.ate_unaligned_mm).c_str(),
+                  r.row.have_acc ? f2(r.row.acc.mean_m * 1000).c_str() : "-",
+                  r.row.have_acc ? f2(r.row.acc.rms_m * 1000).c_str() : "-",
+                  r.row.have_acc ? f2(r.row.acc.max_m * 1000).c_str() : "-");
+    for (const Row& r : peer_rows)
+      std::printf("| %s | %s | - | %s | %s | %s | %s | %s |\n", sessions.front().name.c_str(),
+                  r.name.c_str(), f2(r.ate_mm).c_str(), f2(r.ate_unaligned_mm).c_str(),
                   r.have_acc ? f2(r.acc.mean_m * 1000).c_str() : "-",
                   r.have_acc ? f2(r.acc.rms_m * 1000).c_str() : "-",
-                  r.have_acc ? f2(r.acc.max_m * 1000).c_str() : "-", f1(r.ms).c_str(),
-                  f1(r.cpu).c_str(), r.lost);
+                  r.have_acc ? f2(r.acc.max_m * 1000).c_str() : "-");
+
+    // The ablation: the same four pose sources on the bust and on the drift session.
+    bool have_ablation = false;
+    for (const Result& r : results)
+      have_ablation |= r.role == "drift";
+    if (have_ablation) {
+      std::printf(
+          "\n## Ablation (ATE mm / surface mean, RMS, max mm; head: the drift session's head "
+          "without hair, ICP only)\n\n");
+      std::vector<std::string> cols;
+      for (const Result& r : results)
+        if ((r.role == "bust" || r.role == "drift" || r.role == "control") &&
+            std::find(cols.begin(), cols.end(), r.session) == cols.end())
+          cols.push_back(r.session);
+      std::printf("| pose source |");
+      for (const auto& c : cols)
+        std::printf(" %s |", c.c_str());
+      std::printf("\n|---|");
+      for (std::size_t i = 0; i < cols.size(); ++i)
+        std::printf("---|");
+      std::printf("\n");
+      for (const char* m : {"icp", "hardware", "paper", "default", "gt"}) {
+        bool any = false;
+        std::string line = std::string("| ") + modeName(m) + " |";
+        for (const auto& c : cols) {
+          const Result* hit = nullptr;
+          for (const Result& r : results)
+            if (r.session == c && r.mode == m) hit = &r;
+          if (!hit) {
+            line += " - |";
+            continue;
+          }
+          any = true;
+          const Row& x = hit->row;
+          line += " " + f2(x.ate_mm) + " / " +
+                  (x.have_acc ? f2(x.acc.mean_m * 1000) + ", " + f2(x.acc.rms_m * 1000) + ", " +
+                                    f2(x.acc.max_m * 1000)
+                              : std::string("-")) +
+                  (x.lost > 0 ? " (" + std::to_string(x.lost) + " lost)" : "") + " |";
+        }
+        if (any) std::printf("%s\n", line.c_str());
+      }
+    }
+
+    if (tum_row)
+      std::printf(
+          "\n## TUM fr3/teddy (%d real frames, no IMU): ATE %s mm, %d lost, %s ms/frame "
+          "(%s CPU)\n",
+          tum_frames, f2(tum_row->ate_mm).c_str(), tum_row->lost, f1(tum_row->ms).c_str(),
+          f1(tum_row->cpu).c_str());
+
+    std::printf("\n## Targets (issue #5), our default\n\n");
+    if (ours_default) {
+      std::printf("- speed, median ms/frame (wall clock, this machine now, load above): %s\n",
+                  target(ours_default->ms, 33, 1).c_str());
+      std::printf("- speed, CPU ms/frame / 2 cores (the idle 2-core bound): %s\n",
+                  target(ours_default->cpu / 2, 33, 1).c_str());
+      std::printf("- volume memory MB: %s\n", target(ours_default->volume_mb, 150, 1).c_str());
+      if (fastest_peer) {
+        const double x_wall = fastest_peer->ms / ours_default->ms;
+        const double x_cpu = fastest_peer->cpu / ours_default->cpu;
+        std::printf("- at least 4x faster than the faster peer (%s): %.1fx wall, %.1fx CPU: %s\n",
+                    fastest_peer->name.c_str(), x_wall, x_cpu,
+                    std::min(x_wall, x_cpu) >= 4 ? "met" : "NOT met");
+      }
+    }
+    std::printf(
+        "\n| session | mean <= 1.0 mm | RMS <= 1.5 mm | max <= 6 mm | ATE <= 3 mm | lost |\n"
+        "|---|---|---|---|---|---|\n");
+    for (const Result& r : results) {
+      if (r.mode != "default") continue;
+      const Row& x = r.row;
+      const double nan = NAN;
+      std::printf("| %s | %s | %s | %s | %s | %d |\n", r.session.c_str(),
+                  target(x.have_acc ? x.acc.mean_m * 1000 : nan, 1.0).c_str(),
+                  target(x.have_acc ? x.acc.rms_m * 1000 : nan, 1.5).c_str(),
+                  target(x.have_acc ? x.acc.max_m * 1000 : nan, 6.0).c_str(),
+                  target(x.ate_mm, 3.0).c_str(), x.lost);
+    }
+    if (tum_row)
+      std::printf("\n- TUM fr3/teddy ATE mm (aim): %s\n", target(tum_row->ate_mm, 20, 2).c_str());
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "bench_fusion: " << e.what() << "\n";
+    std::fprintf(stderr, "bench_fusion: %s\n", e.what());
     return 1;
   }
 }

@@ -140,16 +140,18 @@ void addRoom(Scene& s) {
 
 }  // namespace
 
-TriangleMesh uprightSubject(TriangleMesh m, double height_m, const std::string& source) {
+TriangleMesh uprightSubject(TriangleMesh m, double height_m, const std::string& source, bool z_up) {
   checkSubject(m, source);
   if (!std::isfinite(height_m) || height_m <= 0.05 || height_m > 3.0)
     throw InputError(std::string("--subject-height"),
                      "must be in (0.05, 3] m, got " + std::to_string(height_m));
   // +Y up to +z up, front (+z) to +y: (x, y, z) -> (-x, z, y) is a proper
   // rotation (determinant +1): Rx(+90) then Rz(180).
-  Eigen::Matrix3d r;
-  r << -1, 0, 0, 0, 0, 1, 0, 1, 0;
-  m.transform(r, Vector3d::Zero());
+  if (!z_up) {
+    Eigen::Matrix3d r;
+    r << -1, 0, 0, 0, 0, 1, 0, 1, 0;
+    m.transform(r, Vector3d::Zero());
+  }
   const AxisBox b = m.bounds();
   const double h = b.size().z();
   if (!(h > 0)) throw InputError(source, "the subject mesh has no height");

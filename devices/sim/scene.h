@@ -55,9 +55,12 @@ Scene buildScene(SceneKind kind, TriangleMesh subject, double head_height_m);
 /// shared/data/heads are) turned upright in the subject frame: +Y becomes +z,
 /// the front (+z of the file) becomes +y, scaled so that its full height is
 /// `height_m`, its base on z = 0 and its bounding box centred on x = y = 0.
+/// `z_up`: the file is already +Z up with its front towards +y (as
+/// mannequin.ply is), so it is only scaled and centred.
 /// @throws InputError (naming `source`) for an empty or degenerate mesh or a
 /// height outside (0.05, 3] m.
-TriangleMesh uprightSubject(TriangleMesh mesh, double height_m, const std::string& source);
+TriangleMesh uprightSubject(TriangleMesh mesh, double height_m, const std::string& source,
+                            bool z_up = false);
 
 /// Closed axis-aligned box (12 triangles, outward normals).
 TriangleMesh makeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max);

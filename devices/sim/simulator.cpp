@@ -116,6 +116,7 @@ SessionManifest ScanSimulation::manifest() const {
   m.sensor["depth"]["camera"] = "Kinect v2 (simulated, Embree ray casting)";
   m.scene = scene_.describe();
   m.scene["subject_source"] = subjectSource_;
+  if (options_.subject_z_up) m.scene["subject_up"] = "z";
   if (options_.hair.enabled) {
     nlohmann::json h = options_.hair.toJson();
     const Eigen::Vector3d& c = hairCap_.centre_m;

@@ -37,6 +37,9 @@ struct SimulationOptions {
   /// Procedural bust only: false gives the head and neck alone (a head
   /// model on a stand, as the paper's table case), the base cut through the neck.
   bool bust_shoulders = true;
+  /// A file only: true when it is +Z up with its front towards +y
+  /// (`--subject-up z`, e.g. mannequin.ply); false: +Y up, front +z.
+  bool subject_z_up = false;
   int frames = 0;  // 0: every 30 Hz frame of the run; N: N of them, evenly spread
   std::uint64_t seed = 1;
   KinectNoiseParams noise = KinectNoiseParams::kinect2();

@@ -20,7 +20,7 @@ SubjectChoice loadSubject(const SimulationOptions& options, const Progress& prog
     // the whole model is scaled to the given height, 0.30 m (a head and
     // neck) by default.
     const double height = options.subject_height_m.value_or(0.30);
-    c.mesh = uprightSubject(std::move(m), height, file.string());
+    c.mesh = uprightSubject(std::move(m), height, file.string(), options.subject_z_up);
     c.head_height_m = std::min(0.23, height);
     c.source = file.string();
   } else {

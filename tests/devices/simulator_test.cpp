@@ -234,5 +234,28 @@ TEST(Simulator, BadOptionsAreInputErrors) {
   EXPECT_THROW(sceneKindFromString("garden"), InputError);
 }
 
+// A file's up axis: a head-like box 0.2 wide, 0.3 deep, 0.5 high along z with
+// a nose at +y stands upright with z_up (only scaled), and lies on its back
+// when read as +Y up (the mannequin.ply bug: its face looked at the ceiling).
+TEST(Simulator, ZUpFilesStandUpright) {
+  TriangleMesh m = makeBox({-0.1, -0.15, 0}, {0.1, 0.15, 0.5});
+  m.append(makeBox({-0.01, 0.15, 0.3}, {0.01, 0.2, 0.33}));  // the nose
+  const TriangleMesh up = uprightSubject(m, 0.25, "box", true);
+  const AxisBox b = up.bounds();
+  EXPECT_NEAR(b.size().z(), 0.25, 1e-6);
+  EXPECT_NEAR(b.size().x(), 0.1, 1e-6);
+  EXPECT_NEAR(b.size().y(), 0.35 * 0.5, 1e-6);
+  EXPECT_NEAR(b.min.z(), 0, 1e-6);
+  // The nose still points along +y, at 0.3 to 0.33 of the height.
+  for (const auto& v : up.vertices)
+    if (v.y() > b.max.y() - 1e-6) {
+      EXPECT_GE(v.z(), 0.3 * 0.5 - 1e-6);
+      EXPECT_LE(v.z(), 0.33 * 0.5 + 1e-6);
+    }
+  const TriangleMesh lying = uprightSubject(m, 0.25, "box");
+  EXPECT_NEAR(lying.bounds().size().z(), 0.25, 1e-6);
+  EXPECT_NEAR(lying.bounds().size().y(), 0.25 * 0.5 / 0.35, 1e-6);  // its height lies along y
+}
+
 }  // namespace
 }  // namespace headscan::sim
