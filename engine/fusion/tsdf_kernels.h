@@ -40,17 +40,38 @@ inline bool tsdfSample(float sdf_m, float inv_truncation, float& tsdf) {
   return true;
 }
 
+/// Voxel weights are fixed point: a measurement at normal incidence adds
+/// kWeightUnit (one frame), a noisier one less (incidenceWeight).
+constexpr int kWeightUnit = 16;
+
 /// The weighted running average of KinectFusion (Newcombe et al. 2011,
-/// eq. 11-12) with unit measurement weight and the weight truncated at
-/// W_alpha = `max_weight`: F <- (W F + f) / (W + 1), W <- min(W + 1, W_alpha),
-/// so that once W reaches W_alpha the average forgets old frames (a moving
-/// average, which lets the model follow a moving subject).
-inline Voxel updateVoxel(Voxel v, float tsdf, std::uint16_t max_weight) {
-  const float w = static_cast<float>(v.weight);
-  const float f = (decodeTsdf(v.tsdf) * w + tsdf) / (w + 1.0f);
+/// eq. 11-12; Curless & Levoy 1996) with measurement weight `w` (fixed point,
+/// kWeightUnit = one frame at normal incidence) and the weight truncated at
+/// W_alpha = `max_weight` (same units): F <- (W F + w f) / (W + w),
+/// W <- min(W + w, W_alpha), so that once W reaches W_alpha the average
+/// forgets old frames (a moving average, which lets the model follow a
+/// moving subject). w = 1 with max_weight in frames is the unweighted form.
+inline Voxel updateVoxel(Voxel v, float tsdf, std::uint16_t max_weight, std::uint16_t w = 1) {
+  const float W = static_cast<float>(v.weight);
+  const float wf = static_cast<float>(w);
+  const float f = (decodeTsdf(v.tsdf) * W + tsdf * wf) / (W + wf);
   v.tsdf = encodeTsdf(f);
-  v.weight = static_cast<std::uint16_t>(std::min<int>(v.weight + 1, max_weight));
+  v.weight = static_cast<std::uint16_t>(std::min<int>(v.weight + w, max_weight));
   return v;
+}
+
+/// The Kinect v2's axial noise relative to normal incidence at the same range,
+/// (sigma_z(z, 0) / sigma_z(z, theta))^2, from Fankhauser et al. (ICAR 2015):
+/// sigma_z = 1.5 - 0.5 z + 0.3 z^2 + 0.1 z^1.5 theta^2 / (pi/2 - theta)^2 mm
+/// (z in metres). The inverse-variance weight of a measurement seen at
+/// incidence theta: 1 at 0 degrees, 0.58 at 60, 0.12 at 75 (1 m). `theta_rad`
+/// in [0, pi/2); 0 beyond 89 degrees.
+inline float incidenceWeight(float z_m, float theta_rad) {
+  if (!(theta_rad < 1.553f)) return 0.0f;
+  const float g = theta_rad / (1.5707963f - theta_rad);
+  const float base = 1.5f - 0.5f * z_m + 0.3f * z_m * z_m;
+  const float s = base + 0.1f * z_m * std::sqrt(z_m) * g * g;
+  return (base * base) / (s * s);
 }
 
 /// Trilinear interpolation of the 8 corners c[0..7] (index bit 0 = +x,

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -10,7 +12,8 @@
 
 namespace headscan::fusion {
 
-TsdfVolume::TsdfVolume(const VolumeParams& params) : params_(params) {
+TsdfVolume::TsdfVolume(const VolumeParams& params, const TsdfOptions& options)
+    : params_(params), options_(options) {
   FusionParams check;
   check.volume = params;
   const std::string why = check.validate();
@@ -62,9 +65,10 @@ void TsdfVolume::markBricks(const DepthMap& depth, const PinholeF& K, const Pose
         for (int rv = rows.begin(); rv < rows.end(); ++rv) {
           const int v = rv * kStride;
           const float* drow = depth.row(v);
+          const std::uint16_t* wrow = pixel_weight_.data() + static_cast<std::size_t>(v) * K.width;
           for (int u = 0; u < K.width; u += kStride) {
             const float d = drow[u];
-            if (!(d > 0)) continue;
+            if (!(d > 0) || wrow[u] == 0) continue;
             const Eigen::Vector3f ray((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0f);
             const Eigen::Vector3f a = ((R * (ray * (d - mu_)) + t) - origin_) * inv_vs;
             const Eigen::Vector3f b = ((R * (ray * (d + mu_)) + t) - origin_) * inv_vs;
@@ -93,7 +97,93 @@ void TsdfVolume::markBricks(const DepthMap& depth, const PinholeF& K, const Pose
   }
 }
 
+void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
+  const std::size_t n = static_cast<std::size_t>(K.width) * K.height;
+  if (pixel_weight_.size() != n) {
+    // Once per image size, never per frame.
+    pixel_weight_.assign(n, 0);
+    pixel_cos_.assign(n, 1.0f);
+  }
+  const int W = K.width, H = K.height;
+  if (!options_.incidence_weighting) {
+    for (std::size_t i = 0; i < n; ++i) {
+      pixel_weight_[i] = depth.data[i] > 0 ? kWeightUnit : 0;
+      pixel_cos_[i] = 1.0f;
+    }
+    return;
+  }
+  const int r = std::max(1, options_.normal_radius_px);
+  const float cos_max = static_cast<float>(std::cos(options_.max_incidence_deg * M_PI / 180.0));
+  const float ifx = 1.0f / K.fx, ify = 1.0f / K.fy;
+  // The noise term's angle factor g^2 = (theta / (pi/2 - theta))^2 of
+  // incidenceWeight as a table over cos(theta) (no acos per pixel).
+  constexpr int kTable = 256;
+  std::array<float, kTable + 1> g2{};
+  for (int i = 0; i <= kTable; ++i) {
+    const float theta = std::acos(static_cast<float>(i) / kTable);
+    const float g = theta / std::max(1e-3f, 1.5707963f - theta);
+    g2[i] = g * g;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      const float* drow = depth.row(v);
+      const float* up = depth.row(std::max(0, v - r));
+      const float* dn = depth.row(std::min(H - 1, v + r));
+      const bool has_up = v - r >= 0, has_dn = v + r < H;
+      std::uint16_t* wrow = pixel_weight_.data() + static_cast<std::size_t>(v) * W;
+      float* crow = pixel_cos_.data() + static_cast<std::size_t>(v) * W;
+      const float ry = (v - K.cy) * ify;
+      for (int u = 0; u < W; ++u) {
+        wrow[u] = 0;
+        crow[u] = 1.0f;
+        const float d = drow[u];
+        if (!(d > 0)) continue;
+        // A neighbour belongs to the same surface when its depth is within
+        // 5 % a pixel of offset (a surface at 80 degrees climbs about that).
+        const float lim = 0.05f * d * static_cast<float>(r);
+        const auto same = [&](float e) { return e > 0 && std::fabs(e - d) < lim; };
+        // Depth derivatives per pixel: central where both neighbours are on
+        // the surface, one sided next to a hole or an edge.
+        const auto slope = [&](bool in0, float d0, bool in1, float d1, float& out) {
+          const bool ok0 = in0 && same(d0), ok1 = in1 && same(d1);
+          if (ok0 && ok1)
+            out = (d1 - d0) / (2.0f * r);
+          else if (ok1)
+            out = (d1 - d) / r;
+          else if (ok0)
+            out = (d - d0) / r;
+          else
+            return false;
+          return true;
+        };
+        float zu, zv;
+        if (!slope(u - r >= 0, u - r >= 0 ? drow[u - r] : 0.0f, u + r < W,
+                   u + r < W ? drow[u + r] : 0.0f, zu) ||
+            !slope(has_up, up[u], has_dn, dn[u], zv))
+          continue;
+        // For a pinhole camera the normal of z(u, v) is, up to scale,
+        // n = (-fx z_u, -fy z_v, fx z_u rx + fy z_v ry + z) with the ray
+        // r = (rx, ry, 1), and n . r = z: cos(theta) = z / (|n| |r|).
+        const float rx = (u - K.cx) * ifx;
+        const float a = K.fx * zu, b = K.fy * zv;
+        const float c3 = a * rx + b * ry + d;
+        const float c = d / std::sqrt((a * a + b * b + c3 * c3) * (rx * rx + ry * ry + 1.0f));
+        if (!(c >= cos_max)) continue;
+        // incidenceWeight(d, theta) with the table's g^2.
+        const float base = 1.5f - 0.5f * d + 0.3f * d * d;
+        const float sig =
+            base + 0.1f * d * std::sqrt(d) * g2[static_cast<int>(std::min(1.0f, c) * kTable)];
+        const float w = (base * base) / (sig * sig);
+        wrow[u] = static_cast<std::uint16_t>(
+            std::clamp(static_cast<int>(std::lrintf(w * kWeightUnit)), 1, kWeightUnit));
+        crow[u] = c;
+      }
+    }
+  });
+}
+
 void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose& T) {
+  computePixelWeights(depth, K);
   markBricks(depth, K, T);
   // Camera coordinates of voxel centres: p_c = R^T (origin + vs * i - t).
   const Eigen::Matrix3f Rt = T.linear().transpose().cast<float>();
@@ -101,7 +191,11 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
   const Eigen::Vector3f dx = Rt.col(0) * vs_, dy = Rt.col(1) * vs_, dz = Rt.col(2) * vs_;
   const Eigen::Vector3f base = Rt * origin_ + tc;
   const float inv_mu = 1.0f / mu_;
-  const auto max_w = static_cast<std::uint16_t>(params_.max_weight);
+  const auto max_w = static_cast<std::uint16_t>(
+      std::min<long>(65535L, static_cast<long>(params_.max_weight) * kWeightUnit));
+  const bool p2p = options_.point_to_plane;
+  const std::uint16_t* pw = pixel_weight_.data();
+  const float* pc_cos = pixel_cos_.data();
   const int W = K.width, H = K.height;
   const float* dep = depth.data.data();
   const int nb = nb_, n = n_;
@@ -126,12 +220,14 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
                 const int u = static_cast<int>(std::lrintf(K.fx * pc.x() * inv_z + K.cx));
                 const int v = static_cast<int>(std::lrintf(K.fy * pc.y() * inv_z + K.cy));
                 if (u < 0 || v < 0 || u >= W || v >= H) continue;
-                const float d = dep[static_cast<std::size_t>(v) * W + u];
-                if (!(d > 0)) continue;
+                const std::size_t pix = static_cast<std::size_t>(v) * W + u;
+                const float d = dep[pix];
+                if (!(d > 0) || pw[pix] == 0) continue;
                 float f;
-                if (!tsdfSample(d - pc.z(), inv_mu, f)) continue;
+                const float sdf = p2p ? (d - pc.z()) * pc_cos[pix] : d - pc.z();
+                if (!tsdfSample(sdf, inv_mu, f)) continue;
                 Voxel& cell = vrow[x0 + i];
-                cell = updateVoxel(cell, f, max_w);
+                cell = updateVoxel(cell, f, max_w, pw[pix]);
               }
             }
           }
@@ -294,6 +390,8 @@ void TsdfVolume::exportGrid(std::vector<float>& sdf_m, std::vector<std::uint8_t>
   const std::size_t total = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
   sdf_m.assign(total, 0.0f);
   valid.assign(total, 0);
+  const int min_w =
+      std::max(1, static_cast<int>(std::ceil(options_.mesh_min_weight * kWeightUnit - 1e-6)));
   tbb::parallel_for(0, dims.z(), [&](int z) {
     for (int y = 0; y < dims.y(); ++y) {
       for (int x = 0; x < dims.x(); ++x) {
@@ -301,7 +399,39 @@ void TsdfVolume::exportGrid(std::vector<float>& sdf_m, std::vector<std::uint8_t>
         const std::size_t i =
             static_cast<std::size_t>(x) + dims.x() * (y + static_cast<std::size_t>(dims.y()) * z);
         sdf_m[i] = decodeTsdf(vx.tsdf) * mu_;
-        valid[i] = vx.weight > 0 ? 1 : 0;
+        valid[i] = vx.weight >= min_w ? 1 : 0;
+      }
+    }
+  });
+  if (!(options_.mesh_max_gradient > 0)) return;
+  // Steep crossings out (TsdfOptions::mesh_max_gradient), judged on the
+  // unchanged mask so the order of voxels does not matter.
+  const std::vector<std::uint8_t> was = valid;
+  const float band = 1.5f * vs_;
+  const float gmax2 = static_cast<float>(options_.mesh_max_gradient * options_.mesh_max_gradient);
+  const int nx = dims.x(), ny = dims.y(), nz = dims.z();
+  const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = sy * ny;
+  tbb::parallel_for(0, nz, [&](int z) {
+    for (int y = 0; y < ny; ++y) {
+      for (int x = 0; x < nx; ++x) {
+        const std::size_t i = x + sy * y + sz * z;
+        if (!was[i] || std::fabs(sdf_m[i]) > band) continue;
+        const int c[3] = {x, y, z};
+        const int n[3] = {nx, ny, nz};
+        const std::size_t st[3] = {sx, sy, sz};
+        float g2 = 0;
+        for (int a = 0; a < 3; ++a) {
+          const bool lo = c[a] > 0 && was[i - st[a]], hi = c[a] + 1 < n[a] && was[i + st[a]];
+          float g = 0;
+          if (lo && hi)
+            g = (sdf_m[i + st[a]] - sdf_m[i - st[a]]) * 0.5f;
+          else if (hi)
+            g = sdf_m[i + st[a]] - sdf_m[i];
+          else if (lo)
+            g = sdf_m[i] - sdf_m[i - st[a]];
+          g2 += g * g;
+        }
+        if (g2 > gmax2 * vs_ * vs_) valid[i] = 0;
       }
     }
   });

@@ -16,13 +16,52 @@
 
 namespace headscan::fusion {
 
+/// How measurements enter the TSDF and which voxels are meshed: what sets the
+/// reconstruction's error floor (docs/fusion.md, "Where the max error comes
+/// from", has the measurements behind each default).
+struct TsdfOptions {
+  /// Weight each measurement by the Kinect v2's noise at its incidence angle
+  /// (incidenceWeight, Fankhauser et al. 2015), the angle taken from the
+  /// depth map's own normal; false: every measurement weighs one frame.
+  /// Off by default: it lowers the ground-truth-pose floor (mean and RMS on
+  /// every subject measured) but the tracked bust's ATE rose from 0.99 to
+  /// 1.97 mm with it (docs/fusion.md), so it waits for a tracking check on
+  /// more sessions.
+  bool incidence_weighting = false;
+  /// Measurements whose estimated incidence exceeds this (degrees) are not
+  /// fused at all (only with incidence_weighting).
+  double max_incidence_deg = 80.0;
+  /// The sample is the distance to the measured point's tangent plane (the
+  /// projective distance times cos theta, Bylow et al. 2013) instead of the
+  /// distance along the ray, which overestimates it by 1 / cos theta.
+  bool point_to_plane = false;
+  /// Marching cubes meshes only cells whose 8 voxels carry at least this
+  /// weight (frames at normal incidence): a surface that a few grazing or
+  /// stray measurements alone support is left open instead of guessed.
+  /// 0: every observed voxel.
+  double mesh_min_weight = 0.0;
+  /// Marching cubes leaves out voxels near the zero level (within 1.5
+  /// voxels) whose TSDF gradient is steeper than this (metres per metre; a
+  /// distance field has 1, a projective one 1 / cos theta): such a crossing
+  /// is no measured surface but where the band behind one surface meets free
+  /// space carved by rays that passed it. 0: off.
+  double mesh_max_gradient = 0.0;
+  /// Half-width (pixels) of the differences that give each pixel's normal:
+  /// wider than 1 so the sensor's noise does not swamp the angle.
+  int normal_radius_px = 2;
+};
+
 class TsdfVolume {
  public:
   static constexpr int kBrick = 8;
 
   /// @throws InputError when the parameters are invalid or the origin is not
   /// finite (place the volume before constructing it).
-  explicit TsdfVolume(const VolumeParams& params);
+  explicit TsdfVolume(const VolumeParams& params, const TsdfOptions& options = {});
+
+  const TsdfOptions& options() const { return options_; }
+  /// Takes effect from the next integrate / exportGrid.
+  void setOptions(const TsdfOptions& options) { options_ = options; }
 
   /// Forgets everything observed (no reallocation).
   void reset();
@@ -37,8 +76,9 @@ class TsdfVolume {
 
   /// Fuses a depth map (metres, 0 = none) seen by camera `K` at T_world_camera:
   /// every voxel of every brick that the band [d - mu, d + mu] of some pixel
-  /// touches gets the projective TSDF update (tsdf_kernels.h). Not thread-safe
-  /// against other calls on this volume; runs in parallel inside.
+  /// touches gets the projective TSDF update (tsdf_kernels.h), weighted by
+  /// the pixel's incidence (TsdfOptions). Not thread-safe against other calls
+  /// on this volume; runs in parallel inside.
   void integrate(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera);
 
   /// Raycasts the zero level set as seen by camera `K` at T_world_camera into
@@ -64,8 +104,14 @@ class TsdfVolume {
   /// Bricks visited by the last `integrate`.
   int lastIntegratedBricks() const { return static_cast<int>(frame_bricks_.size()); }
 
+  /// Weight of a voxel in frames at normal incidence.
+  static float weightFrames(const Voxel& v) {
+    return static_cast<float>(v.weight) / static_cast<float>(kWeightUnit);
+  }
+
   /// A float copy of the observed region (bounding box of observed bricks) for
-  /// marching cubes: SDF in metres and a validity mask (weight > 0).
+  /// marching cubes: SDF in metres and a validity mask (weight > 0 and at
+  /// least TsdfOptions::mesh_min_weight).
   /// `dims` is zero when nothing was observed.
   void exportGrid(std::vector<float>& sdf_m, std::vector<std::uint8_t>& valid,
                   Eigen::Vector3i& dims, Eigen::Vector3d& grid_origin) const;
@@ -73,17 +119,21 @@ class TsdfVolume {
  private:
   bool sampleGrid(const Eigen::Vector3f& g, float& f) const;
   void markBricks(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera);
+  void computePixelWeights(const DepthMap& depth, const PinholeF& K);
 
   VolumeParams params_;
+  TsdfOptions options_;
   int n_ = 0;
   int nb_ = 0;
   float vs_ = 0;
   float mu_ = 0;
   Eigen::Vector3f origin_;
   std::vector<Voxel> voxels_;
-  std::vector<std::uint8_t> observed_;    // per brick, ever integrated
-  std::vector<std::uint8_t> frame_mark_;  // per brick, scratch of one integrate call
-  std::vector<int> frame_bricks_;         // bricks of the last integrate call
+  std::vector<std::uint8_t> observed_;       // per brick, ever integrated
+  std::vector<std::uint8_t> frame_mark_;     // per brick, scratch of one integrate call
+  std::vector<int> frame_bricks_;            // bricks of the last integrate call
+  std::vector<std::uint16_t> pixel_weight_;  // per pixel of the frame being fused, fixed point
+  std::vector<float> pixel_cos_;             // its estimated cos(incidence)
 };
 
 /// Marching cubes of the volume's zero level set where observed (weight > 0),

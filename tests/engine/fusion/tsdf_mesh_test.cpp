@@ -64,5 +64,70 @@ TEST(TsdfMesh, FusedSphereIsClosedWithTheRightArea) {
             0.9);
 }
 
+// A small sphere seen in one frame only (a stray measurement's blob) beside a
+// sphere seen from 40 views: with TsdfOptions::mesh_min_weight 2 the blob is
+// left out and the big sphere still meshes closed; without it both are meshed.
+TEST(TsdfMesh, MinimumWeightLeavesOutWhatOneFrameAloneSaw) {
+  const Eigen::Vector3d c(0.0, 0.0, 0.0);
+  const double r = 0.06;
+  test::Scene big;
+  big.spheres.push_back({c, r});
+  test::Scene both = big;
+  const Eigen::Vector3d stray(0.0, -0.12, 0.0);
+  both.spheres.push_back({stray, 0.015});
+  const CameraIntrinsics K = test::testCamera();
+  VolumeParams vp;
+  vp.resolution = 160;
+  vp.voxel_size_m = 0.002;
+  vp.truncation_m = 0.008;
+  vp.origin_m = volumeOriginForCentre(vp, c);
+  const auto fuse = [&](double min_weight) {
+    TsdfOptions opt;
+    opt.mesh_min_weight = min_weight;
+    TsdfVolume vol(vp, opt);
+    DepthMap d;
+    const int kViews = 40;
+    for (int k = 0; k < kViews; ++k) {
+      const double z = 1 - 2 * (k + 0.5) / kViews;
+      const double phi = k * M_PI * (3 - std::sqrt(5.0));
+      const Eigen::Vector3d dir(std::sqrt(1 - z * z) * std::cos(phi),
+                                std::sqrt(1 - z * z) * std::sin(phi), z);
+      const Eigen::Vector3d up =
+          std::fabs(z) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+      const Pose T = lookAt(c + 0.5 * dir, c, up);
+      depthToMetres(big.render(K, T), d);
+      vol.integrate(d, PinholeF::from(K), T);
+    }
+    // One frame that also sees the stray sphere.
+    const Pose T = lookAt(Eigen::Vector3d(0.0, -0.5, 0.0), c, Eigen::Vector3d::UnitZ());
+    depthToMetres(both.render(K, T), d);
+    vol.integrate(d, PinholeF::from(K), T);
+    return extractMesh(vol);
+  };
+  const auto nearStray = [&](const TriangleMesh& m) {
+    int n = 0;
+    for (const Vec3f& p : m.vertices)
+      n += (p.cast<double>() - stray).norm() < 0.03;
+    return n;
+  };
+  const auto openEdges = [](const TriangleMesh& m) {
+    std::map<std::pair<int, int>, int> edges;
+    for (const Vec3i& f : m.faces)
+      for (int e = 0; e < 3; ++e)
+        ++edges[{std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3])}];
+    int open = 0;
+    for (const auto& [e, count] : edges)
+      open += count != 2;
+    return open;
+  };
+  const TriangleMesh all = fuse(0.0);
+  EXPECT_GT(nearStray(all), 20) << "one frame's surface is meshed by default";
+  const TriangleMesh kept = fuse(2.0);
+  EXPECT_EQ(nearStray(kept), 0);
+  EXPECT_EQ(openEdges(kept), 0);
+  for (const Vec3f& p : kept.vertices)
+    EXPECT_NEAR((p.cast<double>() - c).norm(), r, 0.001);
+}
+
 }  // namespace
 }  // namespace headscan::fusion

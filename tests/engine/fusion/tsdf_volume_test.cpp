@@ -175,7 +175,8 @@ TEST(TsdfVolume, WeightIsCappedAtWAlpha) {
   for (int i = 0; i < 9; ++i)
     integrateView(vol, scene, K, Pose::Identity());
   const int mid = vol.resolution() / 2;
-  EXPECT_EQ(vol.voxel(mid, mid, mid).weight, 5);
+  // Seen head-on at the image centre: one frame's weight each, capped at 5.
+  EXPECT_EQ(vol.voxel(mid, mid, mid).weight, 5 * kWeightUnit);
   // Then the surface moves 6 mm closer: a moving average of 5 frames follows it.
   test::Scene moved;
   moved.planes.push_back({Eigen::Vector3d::UnitZ(), 0.594});
@@ -183,6 +184,123 @@ TEST(TsdfVolume, WeightIsCappedAtWAlpha) {
     integrateView(vol, moved, K, Pose::Identity());
   const Eigen::Vector3f p = vol.origin() + vol.voxelSize() * Eigen::Vector3f(mid, mid, mid);
   EXPECT_NEAR(decodeTsdf(vol.voxel(mid, mid, mid).tsdf) * vol.truncation(), 0.594f - p.z(), 0.001f);
+}
+
+// A plane seen at 70 degrees: the projective distance along the ray is
+// 1 / cos(70) = 2.9 times the true one, but its zero crossing must still lie
+// on the plane (within half a voxel, along the plane's normal), with either
+// sample (ray or tangent plane); its voxels weigh the Kinect v2's noise at 70
+// degrees (about a quarter of a head-on frame's).
+TEST(TsdfVolume, PlaneSeenAt70DegreesHasItsZeroCrossingWithinHalfAVoxel) {
+  const double theta = 70 * M_PI / 180;
+  // The camera at the origin looks down +z; the plane's normal is tilted by
+  // theta about x, so the central ray meets it at 70 degrees.
+  const Eigen::Vector3d n(0, std::sin(theta), -std::cos(theta));
+  const Eigen::Vector3d centre(0, 0, 0.7);
+  test::Scene scene;
+  scene.planes.push_back({n, n.dot(centre)});
+  const CameraIntrinsics K = test::testCamera();
+  for (const bool p2p : {false, true}) {
+    TsdfOptions opt;
+    opt.incidence_weighting = true;
+    opt.point_to_plane = p2p;
+    TsdfVolume vol(smallVolume(centre, 96, 0.002), opt);
+    for (int i = 0; i < 3; ++i)
+      integrateView(vol, scene, K, Pose::Identity());
+    const float vs = vol.voxelSize();
+    int checked = 0;
+    double worst = 0;
+    // Points of the plane near the central ray (incidence 66-74 degrees).
+    for (int a = -6; a <= 6; ++a)
+      for (int b = -6; b <= 6; ++b) {
+        const Eigen::Vector3d t1 = Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d t2 = n.cross(t1).normalized();
+        const Eigen::Vector3d q = centre + 0.004 * a * t1 + 0.004 * b * t2;
+        // The TSDF along the normal through q: its zero crossing's offset.
+        float f0, f1;
+        const float h = vs;
+        if (!vol.sample((q + h * n).cast<float>(), f1) ||
+            !vol.sample((q - h * n).cast<float>(), f0))
+          continue;
+        ASSERT_GT(f1, f0) << "the TSDF must grow towards the camera";
+        const double offset = -h + 2 * h * (0 - f0) / (f1 - f0);
+        worst = std::max(worst, std::fabs(offset));
+        ++checked;
+      }
+    // Behind the plane the projective band reaches mu cos(70) = 2.7 mm along
+    // the normal, the tangent-plane band mu: fewer points have both samples.
+    EXPECT_GT(checked, p2p ? 150 : 25) << (p2p ? "point to plane" : "projective");
+    EXPECT_LT(worst, 0.5 * vs) << (p2p ? "point to plane" : "projective");
+    const Eigen::Vector3f g = ((centre.cast<float>() - vol.origin()) / vs);
+    const Voxel& vx =
+        vol.voxel(static_cast<int>(std::lround(g.x())), static_cast<int>(std::lround(g.y())),
+                  static_cast<int>(std::lround(g.z())));
+    const float expected = 3 * incidenceWeight(0.7f, static_cast<float>(theta));
+    EXPECT_NEAR(TsdfVolume::weightFrames(vx), expected, 0.2f);
+  }
+}
+
+TEST(TsdfVolume, GrazingMeasurementsBeyondTheLimitAreNotFused) {
+  // The same plane at 83 degrees: beyond TsdfOptions::max_incidence_deg (80),
+  // nothing of it enters the volume; with unit weights it does.
+  const double theta = 83 * M_PI / 180;
+  const Eigen::Vector3d n(0, std::sin(theta), -std::cos(theta));
+  const Eigen::Vector3d centre(0, 0, 0.7);
+  test::Scene scene;
+  scene.planes.push_back({n, n.dot(centre)});
+  const CameraIntrinsics K = test::testCamera();
+  TsdfOptions weighting;
+  weighting.incidence_weighting = true;
+  TsdfVolume weighted(smallVolume(centre, 64, 0.002), weighting);
+  integrateView(weighted, scene, K, Pose::Identity());
+  TsdfOptions unit;
+  unit.incidence_weighting = false;
+  TsdfVolume plain(smallVolume(centre, 64, 0.002), unit);
+  integrateView(plain, scene, K, Pose::Identity());
+  // Voxels within 2 cm of where the central ray meets the plane (the rays
+  // there meet it at 81-85 degrees; the image's top rows see it less grazing).
+  const auto observedNearCentre = [&](const TsdfVolume& vol) {
+    const Eigen::Vector3f g = (centre.cast<float>() - vol.origin()) / vol.voxelSize();
+    int count = 0;
+    for (int z = -10; z <= 10; ++z)
+      for (int y = -10; y <= 10; ++y)
+        for (int x = -10; x <= 10; ++x)
+          count += vol.voxel(static_cast<int>(g.x()) + x, static_cast<int>(g.y()) + y,
+                             static_cast<int>(g.z()) + z)
+                       .weight > 0;
+    return count;
+  };
+  EXPECT_EQ(observedNearCentre(weighted), 0);
+  EXPECT_GT(observedNearCentre(plain), 100);
+}
+
+TEST(TsdfKernels, IncidenceWeightFollowsTheKinectNoise) {
+  EXPECT_FLOAT_EQ(incidenceWeight(1.0f, 0.0f), 1.0f);
+  // Fankhauser et al.: sigma 1.3 mm head-on at 1 m, 1.7 mm at 60 degrees,
+  // 3.8 mm at 75 degrees.
+  EXPECT_NEAR(incidenceWeight(1.0f, static_cast<float>(M_PI / 3)), std::pow(1.3 / 1.7, 2), 0.01);
+  EXPECT_NEAR(incidenceWeight(1.0f, static_cast<float>(75 * M_PI / 180)), std::pow(1.3 / 3.8, 2),
+              0.01);
+  float last = 2;
+  for (int deg = 0; deg < 90; deg += 5) {
+    const float w = incidenceWeight(1.2f, static_cast<float>(deg * M_PI / 180));
+    EXPECT_LT(w, last);
+    EXPECT_GE(w, 0.0f);
+    last = w;
+  }
+  EXPECT_EQ(incidenceWeight(1.0f, static_cast<float>(M_PI / 2)), 0.0f);
+}
+
+TEST(TsdfKernels, WeightedUpdateIsTheWeightedAverage) {
+  Voxel v;
+  v = updateVoxel(v, 1.0f, 1000, kWeightUnit);
+  v = updateVoxel(v, 0.0f, 1000, kWeightUnit / 4);
+  EXPECT_NEAR(decodeTsdf(v.tsdf), 0.8f, 1e-4f);
+  EXPECT_EQ(v.weight, kWeightUnit + kWeightUnit / 4);
+  // At the cap the weight stays and the average moves by w / (W + w).
+  v = updateVoxel(v, 0.0f, kWeightUnit + kWeightUnit / 4, kWeightUnit + kWeightUnit / 4);
+  EXPECT_NEAR(decodeTsdf(v.tsdf), 0.4f, 1e-4f);
+  EXPECT_EQ(v.weight, kWeightUnit + kWeightUnit / 4);
 }
 
 TEST(TsdfKernels, UpdateIsTheRunningAverage) {
