@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "engine/compare/distance.h"
 #include "engine/compare/sampling.h"
@@ -16,6 +17,58 @@ double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
+}
+
+// The height (world z) of the table under a subject, from the first
+// readable frame among the first ten: its points within `kRadius` of the
+// vertical through `centre` and between 5 cm and 0.6 m below it, binned by
+// height in 1 cm bins; the table top is the fullest 3-bin window, when it
+// holds at least `kMinPoints` points spread over at least `kMinExtent` (a
+// table, not the top of a shoulder), and its height is their median. The
+// world is z up (the hardware pose's gravity). Nothing when none qualifies.
+std::optional<double> supportHeightBelow(const Session& session, const Pose& first_pose,
+                                         const Eigen::Vector3d& centre) {
+  constexpr double kRadius = 0.35, kTop = 0.05, kDepth = 0.6, kBin = 0.01;
+  constexpr int kBins = static_cast<int>(kDepth / kBin), kMinPoints = 2000;
+  constexpr double kMinExtent = 0.2;
+  const CameraIntrinsics& in = session.manifest().intrinsics;
+  for (int i = 0; i < std::min(10, session.frameCount()); ++i) {
+    DepthImage d;
+    try {
+      d = session.loadDepth(i);
+    } catch (const InputError&) {
+      continue;
+    }
+    std::vector<Eigen::Vector3d> pts;
+    std::vector<int> count(kBins, 0);
+    for (int v = 0; v < d.height(); ++v)
+      for (int u = 0; u < d.width(); ++u) {
+        if (d.at(u, v) == 0) continue;
+        const Eigen::Vector3d p = first_pose * in.unproject(u, v, d.metres(u, v));
+        const double below = centre.z() - p.z();
+        if (below < kTop || below >= kDepth || (p - centre).head<2>().norm() > kRadius) continue;
+        ++count[static_cast<int>(below / kBin)];
+        pts.push_back(p);
+      }
+    if (pts.empty()) continue;
+    int best = -1, best_count = 0;
+    for (int b = 0; b < kBins; ++b) {
+      const int c = count[b] + (b > 0 ? count[b - 1] : 0) + (b + 1 < kBins ? count[b + 1] : 0);
+      if (c > best_count) best = b, best_count = c;
+    }
+    if (best_count < kMinPoints) return std::nullopt;
+    const double lo = centre.z() - (best + 2) * kBin, hi = centre.z() - (best - 1) * kBin;
+    std::vector<double> zs;
+    AxisBox extent;
+    for (const Eigen::Vector3d& p : pts)
+      if (p.z() >= lo && p.z() < hi) {
+        zs.push_back(p.z());
+        extent.extend(Eigen::Vector3d(p.x(), p.y(), 0));
+      }
+    if (std::max(extent.size().x(), extent.size().y()) < kMinExtent) return std::nullopt;
+    return median(zs);
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -65,6 +118,22 @@ FusionParams placeVolume(const Session& session, FusionParams params, const Pose
       }
     }
     centre = first_pose * Eigen::Vector3d(0, 0, depth);
+  }
+  // A head on a table (the paper's Algorithm 1) is cut out on the table's
+  // plane, so the volume must hold the table top: centred on the head, the
+  // default 0.512 m cube stops about 7 cm above the table under the built-in
+  // bust. For a scan the technician marked as a table scan, the table top is
+  // found in the first frame's depth (what a real session has; the
+  // simulator's own support height is not read) and the volume is lowered
+  // until its floor is `kBelowSupport` under it, never so far that its top
+  // drops below `kAboveTarget` over the centre (the head's centre: half a
+  // 0.23 m head above it is the crown, plus a few centimetres).
+  constexpr double kBelowSupport = 0.025, kAboveTarget = 0.15;
+  if (placed && m.scene.is_object() && m.scene.contains("kind") && m.scene["kind"] == "table") {
+    const double half = 0.5 * (params.volume.resolution - 1) * params.volume.voxel_size_m;
+    if (const auto support = supportHeightBelow(session, first_pose, centre))
+      if (centre.z() - half > *support - kBelowSupport)
+        centre.z() = std::max(*support - kBelowSupport + half, centre.z() + kAboveTarget - half);
   }
   params.volume.origin_m = volumeOriginForCentre(params.volume, centre);
   return params;
@@ -124,7 +193,6 @@ ReconstructionResult reconstructSession(
   const int frames = options.max_frames > 0 ? std::min(options.max_frames, session.frameCount())
                                             : session.frameCount();
   std::vector<double> total, filter, icp, integ, ray, cpu;
-  std::optional<double> prev_hw_t;  // time of the last frame processFrame saw
   for (int i = 0; i < frames; ++i) {
     progress.checkCancelled();
     const FrameRecord& rec = session.frame(i);
@@ -150,13 +218,7 @@ ReconstructionResult reconstructSession(
         r.pose = first;
       }
     } else if (readable) {
-      // The prior's information is the hardware's own error model for the
-      // motion since the last frame given to the loop.
-      std::optional<PoseSigma> motion_sigma;
-      if (prev_hw_t)
-        if (auto m = hardware.motionBetween(*prev_hw_t, rec.t)) motion_sigma = m->sigma;
-      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index, motion_sigma);
-      prev_hw_t = rec.t;
+      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index);
     }
     out.tracking.push_back(r.record);
     out.poses[rec.index] = r.pose;

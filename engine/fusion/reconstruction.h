@@ -50,6 +50,10 @@ struct ReconstructionResult {
 /// centre it on the scene's look target (manifest.scene.look_target_m) or on
 /// the sensor circle's axis at the sensor height; other sessions (TUM) on
 /// the point at the median depth of the first frame's centre, seen from `first_pose`.
+/// A table scan (manifest.scene.kind "table") gets its volume lowered until
+/// the table top, found in the first frame's depth below the centre, is
+/// inside (floor 2.5 cm under it), its top kept at least 0.15 m over the
+/// centre; when no table is found the volume stays centred.
 /// @throws InputError when the first frame cannot be read.
 FusionParams placeVolume(const Session& session, FusionParams params, const Pose& first_pose);
 
