@@ -23,12 +23,16 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QFutureWatcher>
 #include <QLabel>
+#include <QLocale>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 #include <cstring>
+#include <string>
 
 #include "widgets/document.h"
 #include "widgets/lod_proxy.h"
@@ -154,7 +158,32 @@ struct View3D::Impl {
   vtkSmartPointer<vtkActor> measure_actor;
   vtkSmartPointer<vtkCallbackCommand> frame_start, frame_end;
   QElapsedTimer frame_timer;
+  // Proxies asked for since the last frame: started once a frame has shown
+  // their layer, so that building them does not compete with that frame
+  // (start-up: the bust's first frame) for the processor.
+  struct PendingProxy {
+    int id;
+    std::shared_ptr<const TriangleMesh> mesh;
+    bool vertex_colours;
+  };
+  std::vector<PendingProxy> pending_proxies;
+  bool renderer_checked = false;
 };
+
+namespace {
+/// Whether VTK draws with a software rasteriser (Mesa's llvmpipe under Xvfb
+/// or on a machine without a GPU driver), read once a context exists.
+bool softwareRenderer(vtkRenderWindow* window) {
+  const char* caps = window->ReportCapabilities();
+  if (!caps) return false;
+  const std::string c(caps);
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "SWR"})
+    if (c.find(std::string("renderer string:  ") + name) != std::string::npos ||
+        c.find(std::string("renderer string: ") + name) != std::string::npos)
+      return true;
+  return false;
+}
+}  // namespace
 
 View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   auto* layout = new QVBoxLayout(this);
@@ -223,6 +252,25 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
     const qint64 ns =
         self->impl_->frame_timer.isValid() ? self->impl_->frame_timer.nsecsElapsed() : 0;
     emit self->frameRendered(double(ns) / 1e6);
+    if (!self->impl_->renderer_checked) {
+      self->impl_->renderer_checked = true;
+      // VTK's frame buffer takes 8 samples a pixel by default: free on a GPU,
+      // but on a software rasteriser every frame shades and resolves them all.
+      // There, one sample and FXAA (a screen-space pass, Lottes 2009) keep
+      // the edges smooth at a fraction of the cost (issue 7: the orbit).
+      if (softwareRenderer(self->impl_->window)) {
+        self->impl_->window->SetMultiSamples(0);
+        self->impl_->renderer->UseFXAAOn();
+        self->software_ = true;
+      }
+    }
+    if (!self->impl_->pending_proxies.empty())
+      QTimer::singleShot(0, self, [self] {
+        auto pending = std::move(self->impl_->pending_proxies);
+        self->impl_->pending_proxies.clear();
+        for (auto& p : pending)
+          self->requestProxy(p.id, std::move(p.mesh), p.vertex_colours);
+      });
   });
   impl_->window->AddObserver(vtkCommand::StartEvent, impl_->frame_start);
   impl_->window->AddObserver(vtkCommand::EndEvent, impl_->frame_end);
@@ -281,6 +329,16 @@ void View3D::removeLayerActor(int id) {
   }
   impl_->full_mappers.erase(id);
   impl_->proxy_mappers.erase(id);
+  auto& pending = impl_->pending_proxies;
+  pending.erase(std::remove_if(pending.begin(), pending.end(),
+                               [id](const Impl::PendingProxy& p) { return p.id == id; }),
+                pending.end());
+}
+
+void View3D::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange && (measuring_ || !measure_points_.empty()))
+    updateMeasureLabel();
+  QWidget::changeEvent(event);
 }
 
 void View3D::requestProxy(int id, std::shared_ptr<const TriangleMesh> mesh, bool vertex_colours) {
@@ -378,7 +436,7 @@ void View3D::syncLayer(int id) {
     impl_->layer_geometry[id] = geometry;
     it = impl_->layers.find(id);
     if (l->mesh && l->mesh->faces.size() > lodThreshold())
-      requestProxy(id, l->mesh, l->use_vertex_colours);
+      impl_->pending_proxies.push_back({id, l->mesh, l->use_vertex_colours});
   }
   setColour(it->second, l->colour);
   it->second->SetVisibility(l->visible);
@@ -434,6 +492,36 @@ void View3D::clearOverlays() {
 void View3D::resetCamera() {
   impl_->renderer->ResetCamera();
   render();
+}
+
+void View3D::frameBox(const AxisBox& box) {
+  if (box.empty()) return;
+  double b[6] = {box.min.x(), box.max.x(), box.min.y(), box.max.y(), box.min.z(), box.max.z()};
+  impl_->renderer->ResetCamera(b);
+  // The clipping range must still hold everything drawn, not only the box.
+  impl_->renderer->ResetCameraClippingRange();
+  render();
+}
+
+QRectF View3D::projectedBox(const AxisBox& box) const {
+  if (box.empty()) return {};
+  vtkRenderer* r = impl_->renderer;
+  const double ratio = devicePixelRatioF();
+  const double h = r->GetSize()[1];
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    r->SetWorldPoint(i & 1 ? box.max.x() : box.min.x(), i & 2 ? box.max.y() : box.min.y(),
+                     i & 4 ? box.max.z() : box.min.z(), 1.0);
+    r->WorldToDisplay();
+    const double* d = r->GetDisplayPoint();
+    // VTK's display y runs up from the bottom, in device pixels.
+    const double x = d[0] / ratio, y = (h - d[1]) / ratio;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  return QRectF(QPointF(x0, y0), QPointF(x1, y1));
 }
 
 void View3D::setStandardView(StandardView view) {
@@ -549,10 +637,11 @@ void View3D::updateMeasureLabel() {
     measure_label_->setText(tr("Click the second point"));
   } else {
     const double d = *measuredDistance();
+    // Metres inside, millimetres for people (0.02 m shows as 20.0 mm).
     if (units_ == QLatin1String("m"))
-      measure_label_->setText(tr("Distance: %1 mm").arg(d * 1000.0, 0, 'f', 1));
+      measure_label_->setText(tr("Distance: %1 mm").arg(QLocale().toString(d * 1000.0, 'f', 1)));
     else
-      measure_label_->setText(tr("Distance: %1 %2").arg(d, 0, 'g', 5).arg(units_));
+      measure_label_->setText(tr("Distance: %1 %2").arg(QLocale().toString(d, 'g', 5), units_));
   }
   measure_label_->adjustSize();
   if (measuring_ || !measure_points_.empty()) measure_label_->show();

@@ -8,6 +8,7 @@
 #include <QColor>
 #include <QImage>
 #include <QPointer>
+#include <QRectF>
 #include <QWidget>
 #include <cstddef>
 #include <map>
@@ -50,6 +51,13 @@ class View3D : public QWidget {
   /// Fits the camera to everything shown.
   void resetCamera();
   void setStandardView(StandardView view);
+  /// Fits the camera to `box` (scene units) from its current direction, so
+  /// one part (a crop's kept part) fills the view while larger overlays run
+  /// out of it. An empty box does nothing.
+  void frameBox(const AxisBox& box);
+  /// The rectangle, in widget pixels, that the corners of `box` project to
+  /// under the current camera (tests: is a part framed at a useful size).
+  QRectF projectedBox(const AxisBox& box) const;
 
   /// Measurement: while on, two left clicks on surfaces give a distance.
   void setMeasuring(bool on);
@@ -96,6 +104,9 @@ class View3D : public QWidget {
   static constexpr std::size_t lodTargetTriangles() { return 60000; }
   /// Triangles the next frame draws (visible layers and overlays).
   std::size_t drawnTriangles() const;
+  /// Whether the view draws with a software rasteriser (known after the
+  /// first frame); it then draws one sample a pixel with FXAA, not 8x MSAA.
+  bool softwareRendering() const { return software_; }
   /// Whether layer `id` has its interaction proxy yet.
   bool hasProxy(int id) const;
   /// Turns the camera round the focal point by the given angles (degrees)
@@ -111,6 +122,9 @@ class View3D : public QWidget {
   /// Layer `id`'s interaction proxy is ready (see setInteracting).
   void proxyReady(int id);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
   struct Impl;
   void syncLayer(int id);
@@ -123,6 +137,7 @@ class View3D : public QWidget {
   QLabel* measure_label_ = nullptr;
   QPointer<Document> doc_;
   bool measuring_ = false;
+  bool software_ = false;
   bool picking_ = false;
   bool first_fit_done_ = false;
   bool interacting_ = false;

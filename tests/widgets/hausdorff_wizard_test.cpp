@@ -8,6 +8,8 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <cmath>
@@ -73,8 +75,31 @@ int addMesh(Document& doc, const QString& name, std::shared_ptr<TriangleMesh> me
   return cmd->layerId();
 }
 
+/// The figure a cell shows, read back in the table's language.
 double cell(QTableWidget* t, int row, int col) {
-  return QLocale().toDouble(t->item(row, col)->text());
+  bool ok = false;
+  const double v = t->locale().toDouble(t->item(row, col)->text(), &ok);
+  return ok ? v : std::nan("");
+}
+
+/// Scientific notation ("3e-05", "1.2E+03") anywhere in `text`.
+bool scientific(const QString& text) {
+  return text.contains(QRegularExpression(QStringLiteral("\\d[eE][+-]?\\d")));
+}
+
+/// The bar, the histogram and the summary share one maximum and one unit.
+void checkOneAxis(HausdorffResultPage* result) {
+  const DistanceAxis& bar = result->colourBar()->axis();
+  const DistanceAxis& hist = result->histogram()->axis();
+  QCOMPARE(hist.hi_mm, result->colourBar()->hi());
+  QCOMPARE(hist.lo_mm, result->colourBar()->lo());
+  QCOMPARE(hist.unit(), bar.unit());
+  const QString end = result->histogram()->axisEndText();
+  QCOMPARE(end, bar.text(result->colourBar()->hi(), result->colourBar()->locale()));
+  QVERIFY2(result->summary()->text().contains(end), qPrintable(result->summary()->text()));
+  QVERIFY2(!scientific(end) && !scientific(result->summary()->text()), qPrintable(end));
+  // The maximum is written with digits that say something, not as zeros.
+  QVERIFY2(bar.number(result->colourBar()->hi(), QLocale::c()).toDouble() > 0, qPrintable(end));
 }
 }  // namespace
 
@@ -119,7 +144,14 @@ class HausdorffWizardTest : public QObject {
     QVERIFY(test::waitIdle(result->tasks()));
     QVERIFY(result->isComplete());
     QTableWidget* t = result->table();
-    QCOMPARE(t->rowCount(), 3);
+    QCOMPARE(t->rowCount(), 4);  // both directions, Hausdorff, Hausdorff as % of the diagonal
+    QCOMPARE(result->tableAxis().unit(), QStringLiteral("mm"));
+    // 5 mm on a diagonal of 2 x 100 mm x sqrt(3): about 1.44 %.
+    QVERIFY2(
+        std::abs(t->locale().toDouble(t->item(3, 2)->text().remove(QLatin1Char('%')).trimmed()) -
+                 100.0 * cell(t, 2, 2) / (200.0 * std::sqrt(3.0))) < 0.01,
+        qPrintable(t->item(3, 2)->text()));
+    checkOneAxis(result);
     // Vertices of the inner sphere are exactly 5 mm inside the outer one's
     // vertices; the outer one's faces are at most the chord sag closer.
     const double sag_mm = 105.0 * (1 - std::cos(M_PI / 96));
@@ -174,6 +206,13 @@ class HausdorffWizardTest : public QObject {
     // The motion is recovered: its inverse rotation within a small angle.
     QVERIFY2(std::abs(st.alignment->transform.angle() - 0.35) < 0.01,
              qPrintable(QString::number(st.alignment->transform.angle())));
+    // One figure per line, the iteration count in the right number.
+    const QString text = align->resultLabel()->text();
+    const int n = st.alignment->iterations;
+    QVERIFY2(text.contains(n == 1 ? QStringLiteral("ICP: 1 iteration,")
+                                  : QStringLiteral("ICP: %1 iterations,").arg(n)),
+             qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("\nScale: 1.00000\n")), qPrintable(text));  // not solved
     test::saveScreenshot(w, QStringLiteral("hausdorff-2-align"));
     w->next();
     auto* result = w->resultPage();
@@ -185,10 +224,31 @@ class HausdorffWizardTest : public QObject {
     const auto direct = compare::compareMeshes(*st.a_aligned, *planck, st.distance);
     const double k = st.to_mm;
     QTableWidget* t = result->table();
-    QCOMPARE(cell(t, 0, 2), std::round(direct.a_to_b.stats.max * k * 1000) / 1000);
-    QCOMPARE(cell(t, 0, 3), std::round(direct.a_to_b.stats.mean * k * 1000) / 1000);
-    QCOMPARE(cell(t, 1, 4), std::round(direct.b_to_a.stats.rms * k * 1000) / 1000);
-    QCOMPARE(cell(t, 2, 2), std::round(direct.hausdorff * k * 1000) / 1000);
+    // Near-identical meshes: the distances are far under a micrometre, so
+    // the table is in micrometres with digits that are not all zeros.
+    const DistanceAxis& ax = result->tableAxis();
+    QCOMPARE(ax.micrometres, direct.hausdorff * k < 0.1);
+    const QLocale loc = t->locale();
+    QCOMPARE(t->item(0, 2)->text(), ax.number(direct.a_to_b.stats.max * k, loc));
+    QCOMPARE(t->item(0, 3)->text(), ax.number(direct.a_to_b.stats.mean * k, loc));
+    QCOMPARE(t->item(1, 4)->text(), ax.number(direct.b_to_a.stats.rms * k, loc));
+    QCOMPARE(t->item(2, 2)->text(), ax.number(direct.hausdorff * k, loc));
+    QVERIFY2(cell(t, 2, 2) > 0, qPrintable(t->item(2, 2)->text()));
+    QVERIFY(t->horizontalHeaderItem(2)->text().contains(ax.unit()));
+    checkOneAxis(result);
+    // The columns fill the table's width (no empty strip on the right).
+    int columns = 0;
+    for (int c = 0; c < t->columnCount(); ++c)
+      columns += t->columnWidth(c);
+    QVERIFY2(std::abs(columns - t->viewport()->width()) <= 2,
+             qPrintable(QStringLiteral("%1 vs %2").arg(columns).arg(t->viewport()->width())));
+    // Every figure fits its cell (none elided, none spilling into the next).
+    for (int row = 0; row < t->rowCount(); ++row)
+      for (int c = 0; c < t->columnCount(); ++c)
+        if (const QTableWidgetItem* item = t->item(row, c))
+          QVERIFY2(
+              QFontMetrics(item->font()).horizontalAdvance(item->text()) + 6 <= t->columnWidth(c),
+              qPrintable(item->text()));
     // Well aligned: under 1% of the bust's size.
     QVERIFY(direct.hausdorff < 0.01 * planck->bounds().diagonal());
     std::size_t histogramTotal = 0;

@@ -4,7 +4,9 @@
 // automatic selection, Finish adds the head as a layer.
 
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QUndoStack>
+#include <cmath>
 
 #include "engine/subject/procedural_bust.h"
 #include "tests/widgets/gui_test.h"
@@ -13,6 +15,7 @@
 #include "widgets/studio_settings.h"
 #include "widgets/translations.h"
 #include "widgets/undo_commands.h"
+#include "widgets/view3d.h"
 #include "widgets/wizards/head_crop_edit_page.h"
 #include "widgets/wizards/head_crop_source_page.h"
 #include "widgets/wizards/head_crop_wizard.h"
@@ -48,7 +51,10 @@ class HeadCropWizardTest : public QObject {
     w->resize(1280, 800);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
+    // The bust depth belongs to Algorithm 2 only.
+    QVERIFY(!w->sourcePage()->bustDepthSpin()->isEnabled());
     w->sourcePage()->setSeated(true);
+    QVERIFY(w->sourcePage()->bustDepthSpin()->isEnabled());
     test::saveScreenshot(w, QStringLiteral("head-crop-1-source"));
     w->next();  // starts the automatic selection; the page moves on when it is done
     QVERIFY(test::waitIdle(w->sourcePage()->tasks()));
@@ -61,7 +67,46 @@ class HeadCropWizardTest : public QObject {
     QVERIFY(automatic && !automatic->empty());
     const std::size_t fullFaces = doc_.at(0).mesh->faces.size();
     QVERIFY(automatic->faces.size() < fullFaces);  // the prism cut something off
+    // The spin boxes show the prism as it is: the seated bust depth (300 mm)
+    // below the crown plane, not an offset of 0.
+    const Selection& sel = *w->state().automatic;
+    QCOMPARE(edit->bottomSpin()->value(), std::round(sel.bottom_m * 10000) / 10);
+    QCOMPARE(edit->bottomSpin()->value(), -300.0);
+    QCOMPARE(edit->topSpin()->value(), std::round(sel.top_m * 10000) / 10);
+    const QString report = edit->reportLabel()->text();
+    QVERIFY2(!report.contains(QStringLiteral("1 pieces")), qPrintable(report));
+    if (w->state().report.components_in_prism == 1)
+      QVERIFY2(report.contains(QStringLiteral("1 piece)")), qPrintable(report));
+    // The camera is framed on the kept part: all of it in the view, and
+    // large (the whole plane and loop used to make it a 60 px figure).
+    const AxisBox kept = edit->keptBounds();
+    QVERIFY(!kept.empty());
+    QVERIFY(kept.size().z() < doc_.at(0).mesh->bounds().size().z());  // not the whole bust
+    const QRectF onScreen = edit->view()->projectedBox(kept);
+    const QRectF viewRect(QPointF(0, 0), QSizeF(edit->view()->size()));
+    QVERIFY2(viewRect.adjusted(-2, -2, 2, 2).contains(onScreen),
+             qPrintable(QStringLiteral("%1,%2 %3x%4 in %5x%6")
+                            .arg(onScreen.x())
+                            .arg(onScreen.y())
+                            .arg(onScreen.width())
+                            .arg(onScreen.height())
+                            .arg(viewRect.width())
+                            .arg(viewRect.height())));
+    QVERIFY2(
+        onScreen.height() > 0.4 * viewRect.height(),
+        qPrintable(QStringLiteral("%1 of %2 px").arg(onScreen.height()).arg(viewRect.height())));
     test::saveScreenshot(w, QStringLiteral("head-crop-2-edit"));
+
+    // The prism's bottom, as a height: 100 mm less bust is 100 mm less below the plane.
+    edit->bottomSpin()->setValue(-200.0);
+    QVERIFY(test::waitIdle(edit->tasks()));
+    QCOMPARE(w->state().adjustment.bottom_mm, 100.0);
+    QCOMPARE(w->state().adjustment.top_mm, 0.0);  // untouched by the rounding of its box
+    QVERIFY(w->state().cropped->faces.size() < automatic->faces.size());
+    w->edits()->undo();
+    QVERIFY(test::waitIdle(edit->tasks()));
+    QCOMPARE(edit->bottomSpin()->value(), -300.0);
+    QCOMPARE(w->state().cropped->faces.size(), automatic->faces.size());
 
     // Raise the crown plane by 60 mm: the prism's bottom rises with it, less is kept.
     edit->planeHeight()->setValue(60.0);

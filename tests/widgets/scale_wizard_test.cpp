@@ -5,8 +5,9 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
-#include <QLineEdit>
+#include <QRegularExpression>
 #include <QUndoStack>
+#include <cmath>
 
 #include "engine/io/mesh_io.h"
 #include "engine/io/mesh_stats.h"
@@ -17,6 +18,7 @@
 #include "widgets/studio_settings.h"
 #include "widgets/translations.h"
 #include "widgets/undo_commands.h"
+#include "widgets/view3d.h"
 #include "widgets/wizards/scale_export_page.h"
 #include "widgets/wizards/scale_setup_page.h"
 #include "widgets/wizards/scale_wizard.h"
@@ -55,6 +57,8 @@ class ScaleWizardTest : public QObject {
   }
 
   void fitsThePrinterAndWritesAnStlThatFits() {
+    settings_->setPrinterHost(QStringLiteral("Prusa MK4"), QStringLiteral("http://prusa.local"),
+                              QStringLiteral("KEY-NOT-SHOWN"));
     std::unique_ptr<QWizard> holder;
     ScaleWizard* w = open(holder);
     QVERIFY(QTest::qWaitForWindowExposed(w));
@@ -65,12 +69,30 @@ class ScaleWizardTest : public QObject {
     setup->printerCombo()->setCurrentIndex(smallest);
     QCOMPARE(setup->modeCombo()->currentData().toInt(), int(ScaleMode::Fit));
     QVERIFY(setup->isComplete());
-    QVERIFY(setup->sizeLabel()->text().contains(QStringLiteral("mm")));
+    const QString sizeText = setup->sizeLabel()->text();
+    QVERIFY(sizeText.contains(QStringLiteral("mm")));
+    QVERIFY2(sizeText.contains(QStringLiteral(" × ")) && !sizeText.contains(QStringLiteral(" x ")),
+             qPrintable(sizeText));
+    // The page says how the printable shell will differ from this size.
+    QVERIFY(setup->sizeNote()->text().contains(QStringLiteral("lower")));
     test::saveScreenshot(w, QStringLiteral("scale-1-setup"));
     w->next();
     auto* out = w->exportPage();
+    // The preview is never empty: the scaled model stands on the bed before the shell exists.
+    QVERIFY(out->view()->drawnTriangles() >= w->state().mesh->faces.size());
+    // The stored host is offered (its key is not shown anywhere).
+    QCOMPARE(out->hostCombo()->count(), 1);
+    QCOMPARE(out->hostCombo()->currentText(), QStringLiteral("Prusa MK4"));
+    QVERIFY(out->hostCombo()->isEnabled() && out->hasHost());
     const QString stl = scratch_ + QStringLiteral("/bust.stl");
-    out->pathEdit()->setText(stl);
+    out->setPath(stl);
+    // The path is elided in the middle when it does not fit, never cut at its start.
+    const QString shown = out->pathLabel()->shownText();
+    QVERIFY2(shown == stl ||
+                 (shown.contains(QChar(0x2026)) && shown.endsWith(QStringLiteral("bust.stl")) &&
+                  shown.startsWith(stl.left(3))),
+             qPrintable(shown));
+    QCOMPARE(out->pathLabel()->toolTip(), stl);
     QVERIFY(!out->isComplete());
     QVERIFY(out->writeStl());
     QVERIFY(test::waitIdle(out->tasks(), 300000));
@@ -84,7 +106,17 @@ class ScaleWizardTest : public QObject {
                    2 * ScaleParams{}.margin_mm));  // scaled up to the volume, not left tiny
     QVERIFY(back.bounds().min.z() > -1e-3);        // on the bed
     QVERIFY(computeMeshStats(back).watertight);
-    QVERIFY(out->resultLabel()->text().contains(QStringLiteral("fits")));
+    QVERIFY(out->resultLabel()->text().contains(QStringLiteral("It fits")));
+    QVERIFY(out->view()->drawnTriangles() >= w->state().printable->faces.size());
+    // What page 1 announced: the shell is the base cut lower and otherwise
+    // within a voxel of the scaled model's box.
+    const ScaleDecision& d = w->state().decision;
+    const PrintableParams pp = printableParams(w->state());
+    const double voxel = d.size_mm.maxCoeff() / pp.resolution;
+    QVERIFY2(std::abs(size.z() - (d.size_mm.z() - pp.base_cut)) <= voxel,
+             qPrintable(QStringLiteral("%1 vs %2").arg(size.z()).arg(d.size_mm.z())));
+    QVERIFY(std::abs(size.x() - d.size_mm.x()) <= voxel);
+    QVERIFY(std::abs(size.y() - d.size_mm.y()) <= voxel);
     test::saveScreenshot(w, QStringLiteral("scale-2-export"));
     const int before = doc_.count();
     w->accept();
@@ -107,7 +139,37 @@ class ScaleWizardTest : public QObject {
     QVERIFY(setup->sizeLabel()->text().contains(QStringLiteral("Too large")));
   }
 
+  void withoutAHostThePlaceholderShows() {
+    settings_->removePrinterHost(QStringLiteral("Prusa MK4"));
+    std::unique_ptr<QWizard> holder;
+    ScaleWizard* w = open(holder);
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    w->next();
+    auto* out = w->exportPage();
+    QVERIFY(!out->hasHost());
+    QVERIFY(!out->hostCombo()->isEnabled());
+    QVERIFY(out->hostCombo()->currentText().contains(QStringLiteral("Settings")));
+    QVERIFY(!out->send());
+  }
+
+  void frenchNumbers() {
+    QVERIFY(installLanguage(QStringLiteral("fr")));
+    std::unique_ptr<QWizard> holder(
+        createWizard(QStringLiteral("scale-to-printer"), {&doc_, settings_.get(), &log_}, nullptr));
+    auto* w = qobject_cast<ScaleWizard*>(holder.get());
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    const QString text = w->setupPage()->sizeLabel()->text();
+    installLanguage(QStringLiteral("en"));
+    // A decimal comma, the translated words, no English left in the line.
+    QVERIFY2(text.contains(QRegularExpression(QStringLiteral("\\d,\\d"))), qPrintable(text));
+    QVERIFY2(!text.contains(QStringLiteral("scale")) && !text.contains(QStringLiteral("Printed")),
+             qPrintable(text));
+  }
+
   void screenshotsInFrenchAndChinese() {
+    settings_->setPrinterHost(QStringLiteral("Prusa MK4"), QStringLiteral("http://prusa.local"),
+                              QStringLiteral("KEY-NOT-SHOWN"));
     test::saveWizardInLanguages(
         [&] {
           return createWizard(QStringLiteral("scale-to-printer"), {&doc_, settings_.get(), &log_},

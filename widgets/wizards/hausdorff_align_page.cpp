@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "widgets/colour_bar.h"
 #include "widgets/log_widget.h"
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
@@ -223,18 +224,28 @@ bool HausdorffAlignPage::runAlignment() {
         st.result.reset();
         done_ = true;
         const auto& r = out.result;
-        result_->setText(
-            tr("Rotation %1°, translation %2 mm, scale %3.\nICP: %4 iterations, %5; RMS "
-               "point-to-plane %6 mm, %7% of the pairs kept.")
-                .arg(r.transform.angle() * 180.0 / M_PI, 0, 'f', 2)
-                .arg(r.transform.translation.norm() * st.to_mm, 0, 'f', 2)
-                .arg(r.transform.scale, 0, 'f', 5)
-                .arg(r.iterations)
-                .arg(r.converged ? tr("converged") : tr("not converged"))
-                .arg(r.rms_point_to_plane * st.to_mm, 0, 'f', 3)
-                .arg(r.kept_fraction * 100.0, 0, 'f', 0));
+        const QLocale loc = locale();
+        // English has no translator to pick the plural form of %n, so the
+        // two English forms are two strings (each with the forms of every
+        // language in the .ts files).
+        const int n = r.iterations;
+        const DistanceAxis rms = DistanceAxis::forValue(r.rms_point_to_plane * st.to_mm);
+        const QString iterations =
+            n == 1 ? tr("ICP: %n iteration", nullptr, n) : tr("ICP: %n iterations", nullptr, n);
+        // One short line per figure, so that none wraps in the side column.
+        const QStringList lines{
+            tr("Rotation: %1°").arg(loc.toString(r.transform.angle() * 180.0 / M_PI, 'f', 2)),
+            tr("Translation: %1 mm")
+                .arg(loc.toString(r.transform.translation.norm() * st.to_mm, 'f', 2)),
+            tr("Scale: %1").arg(loc.toString(r.transform.scale, 'f', 5)),
+            r.converged ? tr("%1, converged").arg(iterations)
+                        : tr("%1, not converged").arg(iterations),
+            tr("RMS point-to-plane: %1").arg(rms.text(r.rms_point_to_plane * st.to_mm, loc)),
+            tr("Pairs kept: %1 %").arg(loc.toString(r.kept_fraction * 100.0, 'f', 0))};
+        result_->setText(lines.join(QLatin1Char('\n')));
         wizard_->context().log->info(
-            tr("Aligned %1 onto %2: %3").arg(st.a_name, st.b_name, result_->text()));
+            tr("Aligned %1 onto %2: %3")
+                .arg(st.a_name, st.b_name, lines.join(QStringLiteral("; "))));
         showPreview();
       });
 }

@@ -11,6 +11,8 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <vector>
 
 #include "widgets/document.h"
 #include "widgets/file_formats.h"
@@ -20,6 +22,7 @@
 #include "widgets/task_status.h"
 #include "widgets/undo_commands.h"
 #include "widgets/wizards/hausdorff_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -44,6 +47,8 @@ HausdorffPickPage::HausdorffPickPage(HausdorffWizard* wizard)
   auto* bRow = new QHBoxLayout();
   bRow->addWidget(b_, 1);
   auto* open = new QPushButton(tr("Open reference file…"), meshes);
+  // A little wider than its text (Fusion draws the text to the button's edges).
+  open->setMinimumWidth(open->sizeHint().width() + 2 * open->fontMetrics().averageCharWidth());
   bRow->addWidget(open);
   form->addRow(tr("Mesh (A, sampled):"), a_);
   form->addRow(tr("Reference (B):"), bRow);
@@ -74,6 +79,7 @@ HausdorffPickPage::HausdorffPickPage(HausdorffWizard* wizard)
   sform->addRow(tr("Number of samples:"), samples_);
   sform->addRow(QString(), both_);
   layout->addWidget(sampling);
+  alignFormLabels({form, sform});
 
   note_ = new QLabel(this);
   note_->setWordWrap(true);

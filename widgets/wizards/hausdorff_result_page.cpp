@@ -15,6 +15,8 @@
 #include <QTableWidget>
 #include <QTextStream>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "engine/compare/colormap.h"
 #include "widgets/colour_bar.h"
@@ -46,11 +48,16 @@ HausdorffResultPage::HausdorffResultPage(HausdorffWizard* wizard)
   table_->setObjectName(QStringLiteral("figures"));
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->setSelectionMode(QAbstractItemView::NoSelection);
+  table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // The names take what they need, the four figures share the rest.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   table_->setMinimumWidth(480);
-  side->addWidget(table_, 2);
+  side->addWidget(table_);
   histogram_ = new HistogramWidget(this);
-  side->addWidget(histogram_, 2);
+  side->addWidget(histogram_, 1);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   side->addWidget(status_);
@@ -147,16 +154,25 @@ void HausdorffResultPage::showResult() {
   if (!s.result) return;
   const auto& r = *s.result;
   const double k = s.to_mm;
+  const QLocale loc = locale();
   view_->setOverlayMesh(QStringLiteral("distances"), s.coloured, Qt::white, 1.0, true);
   view_->resetCamera();
+  // One axis for the bar, the histogram and the summary: the same maximum,
+  // unit and decimals everywhere.
   bar_->setRange(s.range.lo * k, s.range.hi * k);
+  const DistanceAxis& axis = bar_->axis();
   const auto& h = r.a_to_b.histogram;
-  histogram_->setData(h.counts, h.lower * k, h.bin_width * k, s.range.lo * k, s.range.hi * k);
+  histogram_->setData(h.counts, h.lower * k, h.bin_width * k, axis);
 
-  table_->setHorizontalHeaderLabels(
-      {tr("Direction"), tr("Min (mm)"), tr("Max (mm)"), tr("Mean (mm)"), tr("RMS (mm)")});
-  auto num = [](double v) {
-    auto* item = new QTableWidgetItem(QLocale().toString(v, 'f', 3));
+  // The table's unit follows its largest figure (Hausdorff is the largest).
+  table_axis_ = DistanceAxis::forValue(r.hausdorff * k);
+  const QString u = table_axis_.unit();
+  table_->setRowCount(0);
+  table_->setHorizontalHeaderLabels({tr("Direction"), tr("Min (%1)").arg(u), tr("Max (%1)").arg(u),
+                                     tr("Mean (%1)").arg(u), tr("RMS (%1)").arg(u)});
+  auto num = [&](double v_mm) {
+    auto* item = new QTableWidgetItem(table_axis_.number(v_mm, loc));
+    item->setData(Qt::UserRole, v_mm);
     item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     return item;
   };
@@ -173,7 +189,7 @@ void HausdorffResultPage::showResult() {
   if (s.distance.both_directions) addRow(tr("%1 → %2").arg(s.b_name, s.a_name), r.b_to_a.stats);
   const int row = table_->rowCount();
   table_->insertRow(row);
-  auto* hn = new QTableWidgetItem(tr("Hausdorff"));
+  auto* hn = new QTableWidgetItem(tr("Hausdorff distance"));
   QFont bold = hn->font();
   bold.setBold(true);
   hn->setFont(bold);
@@ -181,16 +197,46 @@ void HausdorffResultPage::showResult() {
   auto* hv = num(r.hausdorff * k);
   hv->setFont(bold);
   table_->setItem(row, 2, hv);
+  // The paper also gives it relative to the bust's size: % of A's diagonal,
+  // with three significant digits however small.
   const double pct = r.bbox_diagonal_a > 0 ? 100.0 * r.hausdorff / r.bbox_diagonal_a : 0.0;
-  table_->setItem(row, 3, new QTableWidgetItem(tr("%1% of A's diagonal").arg(pct, 0, 'f', 3)));
-  table_->setSpan(row, 3, 1, 2);
-  status_->setText(tr("%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5 mm.")
-                       .arg(r.a_to_b.stats.samples)
-                       .arg(r.b_to_a.stats.samples)
-                       .arg(r.a_to_b.stats.ignored + r.b_to_a.stats.ignored)
-                       .arg(s.range.lo * k, 0, 'f', 2)
-                       .arg(s.range.hi * k, 0, 'f', 2));
+  // Three significant digits down to 0.001 %; below that the percentage adds
+  // nothing to the distance shown above it.
+  const bool tiny = pct < 0.001;
+  const int pctDecimals =
+      tiny ? 3 : std::clamp(2 - static_cast<int>(std::floor(std::log10(pct))), 1, 5);
+  table_->insertRow(row + 1);
+  table_->setItem(row + 1, 0, new QTableWidgetItem(tr("Hausdorff, % of A's diagonal")));
+  auto* pv = new QTableWidgetItem(tiny ? tr("< %1 %").arg(loc.toString(0.001, 'f', 3))
+                                       : tr("%1 %").arg(loc.toString(pct, 'f', pctDecimals)));
+  pv->setData(Qt::UserRole, pct);
+  pv->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  table_->setItem(row + 1, 2, pv);
+  table_->resizeColumnToContents(0);
+  fitTableHeight();
+
+  QString summary =
+      tr("%1 samples on A, %2 on B; %3 ignored. Colour range %4 to %5.")
+          .arg(loc.toString(qulonglong(r.a_to_b.stats.samples)),
+               loc.toString(qulonglong(r.b_to_a.stats.samples)),
+               loc.toString(qulonglong(r.a_to_b.stats.ignored + r.b_to_a.stats.ignored)),
+               axis.text(axis.lo_mm, loc), axis.text(axis.hi_mm, loc));
+  // Two strings for the two English forms (no translator picks them in English).
+  if (const int beyond = int(histogram_->beyondAxis()); beyond > 0)
+    summary +=
+        QLatin1Char(' ') +
+        (beyond == 1 ? tr("%n sample beyond the colour range (the last bar).", nullptr, beyond)
+                     : tr("%n samples beyond the colour range (the last bar).", nullptr, beyond));
+  status_->setText(summary);
   export_->setEnabled(true);
+}
+
+void HausdorffResultPage::fitTableHeight() {
+  // The table is as tall as its rows, so that the histogram gets the rest.
+  int h = table_->horizontalHeader()->height() + 2 * table_->frameWidth();
+  for (int row = 0; row < table_->rowCount(); ++row)
+    h += table_->rowHeight(row);
+  table_->setFixedHeight(h);
 }
 
 bool HausdorffResultPage::exportReport(const QString& path) {

@@ -6,13 +6,14 @@
 
 #include <QWizardPage>
 
+#include "widgets/colour_bar.h"
+
 class QLabel;
 class QPushButton;
 class QTableWidget;
 
 namespace headscan::studio {
 
-class ColourBar;
 class HausdorffWizard;
 class HistogramWidget;
 class TaskRunner;
@@ -37,9 +38,15 @@ class HausdorffResultPage : public QWizardPage {
   View3D* view() const { return view_; }
   ColourBar* colourBar() const { return bar_; }
   HistogramWidget* histogram() const { return histogram_; }
+  /// The unit and decimals of the table (from the Hausdorff distance); each
+  /// figure's item also holds its value in mm (Qt::UserRole).
+  const DistanceAxis& tableAxis() const { return table_axis_; }
+  /// The summary under the histogram (samples, colour range).
+  QLabel* summary() const { return status_; }
 
  private:
   void showResult();
+  void fitTableHeight();
 
   HausdorffWizard* wizard_;
   TaskRunner* tasks_;
@@ -50,6 +57,7 @@ class HausdorffResultPage : public QWizardPage {
   QLabel* status_;
   QPushButton* export_;
   QPushButton* again_;
+  DistanceAxis table_axis_;
 };
 
 }  // namespace headscan::studio

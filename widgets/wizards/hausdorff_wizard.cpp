@@ -1,9 +1,11 @@
 #include "widgets/wizards/hausdorff_wizard.h"
 
 #include <Eigen/Geometry>
+#include <QLocale>
 
 #include "widgets/document.h"
 #include "widgets/log_widget.h"
+#include "widgets/translations.h"
 #include "widgets/undo_commands.h"
 #include "widgets/wizards/hausdorff_align_page.h"
 #include "widgets/wizards/hausdorff_pick_page.h"
@@ -29,6 +31,9 @@ HausdorffWizard::HausdorffWizard(const StudioContext& context, QWidget* parent)
     : QWizard(parent), context_(context) {
   setObjectName(QStringLiteral("hausdorffWizard"));
   setWindowTitle(tr("Hausdorff comparison"));
+  // Numbers in the language's own form (a decimal comma in French), in the
+  // spin boxes and in the texts (the pages format with locale()).
+  setLocale(QLocale(installedLanguage()));
   pick_ = new HausdorffPickPage(this);
   align_ = new HausdorffAlignPage(this);
   result_ = new HausdorffResultPage(this);

@@ -6,15 +6,19 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QUndoCommand>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "widgets/log_widget.h"
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
 #include "widgets/view3d.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -40,6 +44,30 @@ class AdjustCropCommand : public QUndoCommand {
   CropAdjustment before_, after_;
   int field_;
 };
+
+/// The convex polygon `poly` clipped to the box [lo, hi] (Sutherland and
+/// Hodgman 1974, one box side at a time); drawing only.
+std::vector<Eigen::Vector2d> clipToBox(std::vector<Eigen::Vector2d> poly, const Eigen::Vector2d& lo,
+                                       const Eigen::Vector2d& hi) {
+  for (int side = 0; side < 4 && !poly.empty(); ++side) {
+    const int axis = side % 2;
+    const double limit = side < 2 ? lo[axis] : hi[axis];
+    const double sign = side < 2 ? 1.0 : -1.0;  // inside: sign * (p - limit) >= 0
+    auto inside = [&](const Eigen::Vector2d& p) { return sign * (p[axis] - limit) >= 0; };
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Eigen::Vector2d& a = poly[i];
+      const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+      if (inside(a)) out.push_back(a);
+      if (inside(a) != inside(b)) {
+        const double t = (limit - a[axis]) / (b[axis] - a[axis]);
+        out.push_back(a + t * (b - a));
+      }
+    }
+    poly = std::move(out);
+  }
+  return poly;
+}
 
 QDoubleSpinBox* spin(QWidget* parent, double lo, double hi, double step, int decimals,
                      const QString& suffix) {
@@ -77,18 +105,24 @@ HeadCropEditPage::HeadCropEditPage(HeadCropWizard* wizard) : QWizardPage(wizard)
   side->addWidget(planeBox);
   auto* prismBox = new QGroupBox(tr("Prism"), this);
   auto* rf = new QFormLayout(prismBox);
-  bottom_ = spin(prismBox, -500, 500, 5, 0, mm);
-  top_ = spin(prismBox, -500, 500, 5, 0, mm);
+  bottom_ = spin(prismBox, -3000, 3000, 5, 1, mm);
+  bottom_->setObjectName(QStringLiteral("prismBottom"));
+  top_ = spin(prismBox, -3000, 3000, 5, 1, mm);
+  top_->setObjectName(QStringLiteral("prismTop"));
   scale_ = spin(prismBox, 10, 300, 5, 0, tr(" %"));
   scale_->setValue(100);
   shift_x_ = spin(prismBox, -500, 500, 5, 0, mm);
   shift_y_ = spin(prismBox, -500, 500, 5, 0, mm);
-  rf->addRow(tr("Bottom (offset):"), bottom_);
+  const QString above = tr("Height above the plane (below it when negative)");
+  bottom_->setToolTip(above);
+  top_->setToolTip(above);
+  rf->addRow(tr("Bottom:"), bottom_);
   rf->addRow(tr("Top:"), top_);
   rf->addRow(tr("Polygon size:"), scale_);
   rf->addRow(tr("Polygon shift x:"), shift_x_);
   rf->addRow(tr("Polygon shift y:"), shift_y_);
   side->addWidget(prismBox);
+  alignFormLabels({pf, rf});
   auto* buttons = new QHBoxLayout();
   auto* undo = new QPushButton(tr("Undo"), this);
   auto* redo = new QPushButton(tr("Redo"), this);
@@ -121,19 +155,41 @@ HeadCropEditPage::HeadCropEditPage(HeadCropWizard* wizard) : QWizardPage(wizard)
   connect(plane_frame_, &QCheckBox::toggled, this, [this] { recrop(); });
   QDoubleSpinBox* spins[] = {height_, tilt_x_, tilt_y_, bottom_, top_, scale_, shift_x_, shift_y_};
   for (int field = 0; field < 8; ++field) {
-    connect(spins[field], qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, field] {
-      if (syncing_) return;
-      CropAdjustment a;
-      a.plane_height_mm = height_->value();
-      a.tilt_x_deg = tilt_x_->value();
-      a.tilt_y_deg = tilt_y_->value();
-      a.bottom_mm = bottom_->value();
-      a.top_mm = top_->value();
-      a.polygon_scale = scale_->value() / 100.0;
-      a.shift_x_mm = shift_x_->value();
-      a.shift_y_mm = shift_y_->value();
-      edit(a, field);
-    });
+    connect(spins[field], qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this, field](double v) {
+              if (syncing_ || !wizard_->state().automatic) return;
+              // Only the field that changed: the others keep their exact values
+              // (the spin boxes round them).
+              const Selection& automatic = *wizard_->state().automatic;
+              CropAdjustment a = wizard_->state().adjustment;
+              switch (field) {
+                case 0:
+                  a.plane_height_mm = v;
+                  break;
+                case 1:
+                  a.tilt_x_deg = v;
+                  break;
+                case 2:
+                  a.tilt_y_deg = v;
+                  break;
+                case 3:
+                  a.bottom_mm = v - automatic.bottom_m * 1000.0;
+                  break;
+                case 4:
+                  a.top_mm = v - automatic.top_m * 1000.0;
+                  break;
+                case 5:
+                  a.polygon_scale = v / 100.0;
+                  break;
+                case 6:
+                  a.shift_x_mm = v;
+                  break;
+                default:
+                  a.shift_y_mm = v;
+                  break;
+              }
+              edit(a, field);
+            });
   }
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
     report_->setText(tr("Nothing to keep: %1").arg(m));
@@ -155,6 +211,9 @@ void HeadCropEditPage::initializePage() {
   auto& s = wizard_->state();
   view_->clearOverlays();
   view_->setOverlayMesh(QStringLiteral("rest"), s.mesh, QColor(150, 150, 160), 0.18);
+  have_footprint_ = false;
+  kept_bounds_ = AxisBox{};
+  frame_camera_ = true;
   syncSpins();
   recrop();
   view_->setStandardView(StandardView::Front);  // selection works z up
@@ -194,8 +253,9 @@ void HeadCropEditPage::syncSpins() {
   height_->setValue(a.plane_height_mm);
   tilt_x_->setValue(a.tilt_x_deg);
   tilt_y_->setValue(a.tilt_y_deg);
-  bottom_->setValue(a.bottom_mm);
-  top_->setValue(a.top_mm);
+  const auto& automatic = wizard_->state().automatic;
+  bottom_->setValue((automatic ? automatic->bottom_m * 1000.0 : 0.0) + a.bottom_mm);
+  top_->setValue((automatic ? automatic->top_m * 1000.0 : 0.0) + a.top_mm);
   scale_->setValue(a.polygon_scale * 100.0);
   shift_x_->setValue(a.shift_x_mm);
   shift_y_->setValue(a.shift_y_mm);
@@ -238,48 +298,73 @@ void HeadCropEditPage::recrop() {
         st.report = out.report;
         st.cropped = planeFrame() ? std::shared_ptr<const TriangleMesh>(out.plane) : out.world;
         plane_frame_mesh_ = out.plane;
+        kept_bounds_ = out.world->bounds();
+        const AxisBox foot = out.plane->bounds();
+        if (!foot.empty()) {
+          // A margin of a quarter of the part (at least 20 mm) round its footprint.
+          const Eigen::Vector2d lo = foot.min.head<2>(), hi = foot.max.head<2>();
+          const Eigen::Vector2d grow = (0.25 * (hi - lo)).cwiseMax(Eigen::Vector2d::Constant(0.02));
+          footprint_lo_ = lo - grow;
+          footprint_hi_ = hi + grow;
+          have_footprint_ = true;
+        }
         view_->setOverlayMesh(QStringLiteral("kept"), out.world, QColor(225, 185, 150));
+        showSelection();
+        if (frame_camera_ && !kept_bounds_.empty()) {
+          frame_camera_ = false;
+          view_->frameBox(kept_bounds_);
+        }
         view_->render();
-        report_->setText(tr("Kept %1 of %2 triangles (%3 in the prism, %4 pieces); area %5 cm².")
-                             .arg(out.report.faces_kept)
-                             .arg(st.mesh->faces.size())
-                             .arg(out.report.faces_in_prism)
-                             .arg(out.report.components_in_prism)
-                             .arg(out.report.area_kept * 1e4, 0, 'f', 1));
+        const QLocale loc = locale();
+        // Two strings for the two English forms (no translator picks them in English).
+        const int pieces = int(out.report.components_in_prism);
+        const QString piecesText =
+            pieces == 1 ? tr("%n piece", nullptr, pieces) : tr("%n pieces", nullptr, pieces);
+        report_->setText(tr("Kept %1 of %2 triangles (%3 in the prism, %4); area %5 cm².")
+                             .arg(loc.toString(qulonglong(out.report.faces_kept)),
+                                  loc.toString(qulonglong(st.mesh->faces.size())),
+                                  loc.toString(qulonglong(out.report.faces_in_prism)), piecesText,
+                                  loc.toString(out.report.area_kept * 1e4, 'f', 1)));
       });
 }
 
 void HeadCropEditPage::showSelection() {
   const auto& s = wizard_->state();
+  if (!s.automatic) return;
+  if (!have_footprint_) {
+    // Nothing kept yet to draw round: the plane and prism come with the crop.
+    view_->removeOverlay(QStringLiteral("plane"));
+    view_->removeOverlay(QStringLiteral("prism"));
+    return;
+  }
   const Selection sel = adjustedSelection(*s.automatic, s.adjustment);
   const Eigen::Isometry3d W = sel.worldFromPlane();
-  // The plane: a square round the polygon's box, a little larger.
-  Eigen::Vector2d lo = sel.polygon.front(), hi = lo;
-  for (const auto& p : sel.polygon) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Eigen::Vector2d c = 0.5 * (lo + hi), h = 0.6 * (hi - lo);
+  const Eigen::Vector2d lo = footprint_lo_, hi = footprint_hi_;
+  // The plane: the patch under (or over) the kept part, not the whole plane.
   auto quad = std::make_shared<TriangleMesh>();
-  for (const auto& corner : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1),
-                             Eigen::Vector2d(-1, 1)}) {
-    const Eigen::Vector2d q = c + corner.cwiseProduct(h);
+  for (const auto& q : {Eigen::Vector2d(lo.x(), lo.y()), Eigen::Vector2d(hi.x(), lo.y()),
+                        Eigen::Vector2d(hi.x(), hi.y()), Eigen::Vector2d(lo.x(), hi.y())})
     quad->vertices.push_back((W * Eigen::Vector3d(q.x(), q.y(), 0)).cast<float>());
-  }
   quad->faces = {Vec3i(0, 1, 2), Vec3i(0, 2, 3)};
   view_->setOverlayMesh(QStringLiteral("plane"), quad, QColor(70, 140, 230), 0.35);
+  // The prism as it really is (its bottom and top heights), its polygon
+  // clipped to the same patch: a wall far outside the view is not drawn.
+  const std::vector<Eigen::Vector2d> poly = clipToBox(sel.polygon, lo, hi);
   std::vector<std::pair<Vec3d, Vec3d>> lines;
-  const std::size_t n = sel.polygon.size();
+  const std::size_t n = poly.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = sel.polygon[i];
-    const auto& b = sel.polygon[(i + 1) % n];
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % n];
     for (double z : {sel.bottom_m, sel.top_m})
       lines.emplace_back(W * Eigen::Vector3d(a.x(), a.y(), z),
                          W * Eigen::Vector3d(b.x(), b.y(), z));
     lines.emplace_back(W * Eigen::Vector3d(a.x(), a.y(), sel.bottom_m),
                        W * Eigen::Vector3d(a.x(), a.y(), sel.top_m));
   }
-  view_->setOverlayLines(QStringLiteral("prism"), lines, QColor(255, 200, 60), 2.0);
+  if (lines.empty())
+    view_->removeOverlay(QStringLiteral("prism"));
+  else
+    view_->setOverlayLines(QStringLiteral("prism"), lines, QColor(255, 200, 60), 2.0);
   view_->render();
 }
 

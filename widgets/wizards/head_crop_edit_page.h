@@ -1,9 +1,11 @@
 #pragma once
 // Head crop wizard, page 2: the selection on the mesh and its edits. The
 // kept part is drawn in colour, the rest faded, the plane translucent and
-// the prism as lines. Each spin box change is an undoable edit and re-crops
-// on a worker (a change during a crop is applied when that crop ends).
+// the prism as lines, both only round the kept part (the camera loop's
+// polygon is metres wide), and the camera is framed on the kept part. Each spin box change is an
+// undoable edit and re-crops on a worker (a change during a crop is applied when that crop ends).
 
+#include <Eigen/Core>
 #include <QWizardPage>
 #include <memory>
 
@@ -37,7 +39,15 @@ class HeadCropEditPage : public QWizardPage {
   QDoubleSpinBox* planeHeight() const { return height_; }
   TaskRunner* tasks() const { return tasks_; }
   View3D* view() const { return view_; }
+  QLabel* reportLabel() const { return report_; }
   bool planeFrame() const;
+  /// The kept part's box in the world frame (what the camera is framed on);
+  /// empty before the first crop.
+  const AxisBox& keptBounds() const { return kept_bounds_; }
+  /// The prism's heights as the spin boxes show them: millimetres above the
+  /// plane (negative below it), the automatic value plus the adjustment.
+  QDoubleSpinBox* bottomSpin() const { return bottom_; }
+  QDoubleSpinBox* topSpin() const { return top_; }
 
  private:
   void recrop();
@@ -60,6 +70,12 @@ class HeadCropEditPage : public QWizardPage {
   bool dirty_ = false;
   bool syncing_ = false;
   std::shared_ptr<const TriangleMesh> plane_frame_mesh_;
+  AxisBox kept_bounds_;  // world frame
+  // The kept part's footprint in the plane frame (x, y), grown a little: the
+  // plane and the prism are drawn within it, not over the whole camera loop.
+  Eigen::Vector2d footprint_lo_ = Eigen::Vector2d::Zero(), footprint_hi_ = Eigen::Vector2d::Zero();
+  bool have_footprint_ = false;
+  bool frame_camera_ = false;  // frame the view on the next crop's kept part
   friend class HeadCropWizard;
 };
 

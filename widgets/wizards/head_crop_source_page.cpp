@@ -7,7 +7,9 @@
 #include <QLabel>
 #include <QRadioButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/session/session.h"
@@ -16,10 +18,12 @@
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
 #include "widgets/wizards/head_crop_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
 namespace {
+
 /// Camera poses of a loop round the mesh's vertical axis (z up), `height_m`
 /// above its top, looking at the upper part: what the robot would have
 /// driven round a mesh that has no session.
@@ -76,8 +80,13 @@ HeadCropSourcePage::HeadCropSourcePage(HeadCropWizard* wizard)
   offset_->setSuffix(tr(" mm"));
   al->addRow(table_);
   al->addRow(seated_);
-  al->addRow(tr("Bust depth below the crown (offset_head):"), offset_);
+  al->addRow(tr("Bust depth below the crown:"), offset_);
+  offset_->setToolTip(tr("How far down from the crown the seated person's bust is kept"));
+  // Only Algorithm 2 has a bust depth.
+  offset_->setEnabled(false);
+  if (QWidget* label = al->labelForField(offset_)) label->setEnabled(false);
   layout->addWidget(algo);
+  alignFormLabels({form, al});
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   layout->addWidget(status_);
@@ -95,6 +104,10 @@ HeadCropSourcePage::HeadCropSourcePage(HeadCropWizard* wizard)
     changed();
   });
   connect(table_, &QRadioButton::toggled, this, changed);
+  connect(seated_, &QRadioButton::toggled, this, [this, al](bool seated) {
+    offset_->setEnabled(seated);
+    if (QWidget* label = al->labelForField(offset_)) label->setEnabled(seated);
+  });
   connect(offset_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, changed);
   connect(loop_height_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, changed);
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {

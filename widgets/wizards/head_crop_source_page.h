@@ -29,6 +29,8 @@ class HeadCropSourcePage : public QWizardPage {
   QComboBox* posesCombo() const { return poses_; }
   void setSeated(bool seated);
   TaskRunner* tasks() const { return tasks_; }
+  /// The bust depth of Algorithm 2 (enabled only while it is chosen).
+  QDoubleSpinBox* bustDepthSpin() const { return offset_; }
 
  private:
   void fill();

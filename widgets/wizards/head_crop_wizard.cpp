@@ -2,11 +2,13 @@
 
 #include <Eigen/Geometry>
 #include <QFileInfo>
+#include <QLocale>
 #include <cmath>
 
 #include "engine/session/session.h"
 #include "widgets/document.h"
 #include "widgets/log_widget.h"
+#include "widgets/translations.h"
 #include "widgets/undo_commands.h"
 #include "widgets/wizards/head_crop_edit_page.h"
 #include "widgets/wizards/head_crop_source_page.h"
@@ -37,6 +39,9 @@ HeadCropWizard::HeadCropWizard(const StudioContext& context, QWidget* parent)
     : QWizard(parent), context_(context) {
   setObjectName(QStringLiteral("headCropWizard"));
   setWindowTitle(tr("Head crop"));
+  // Numbers in the language's own form (a decimal comma in French), in the
+  // spin boxes and in the texts (the pages format with locale()).
+  setLocale(QLocale(installedLanguage()));
   source_ = new HeadCropSourcePage(this);
   edit_ = new HeadCropEditPage(this);
   setPage(SourcePage, source_);

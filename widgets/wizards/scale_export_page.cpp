@@ -8,9 +8,12 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
+#include <QLocale>
+#include <QPainter>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <utility>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/io/mesh_io.h"
@@ -24,6 +27,47 @@
 
 namespace headscan::studio {
 
+namespace {
+/// A button a little wider than its text (Fusion draws the text to the edges).
+void roomyButton(QPushButton* b) {
+  b->setMinimumWidth(b->sizeHint().width() + 2 * b->fontMetrics().averageCharWidth());
+}
+
+}  // namespace
+
+void ElidedPathLabel::setPath(const QString& path) {
+  path_ = path;
+  setToolTip(QDir::toNativeSeparators(path));
+  updateGeometry();
+  update();
+}
+
+QSize ElidedPathLabel::sizeHint() const {
+  return {fontMetrics().averageCharWidth() * 30, fontMetrics().height() + 8};
+}
+
+QSize ElidedPathLabel::minimumSizeHint() const {
+  return {fontMetrics().averageCharWidth() * 10, fontMetrics().height() + 8};
+}
+
+void ElidedPathLabel::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  // Drawn like a read-only field: the path is chosen with Browse….
+  p.fillRect(rect(), palette().color(QPalette::Base));
+  p.setPen(palette().color(QPalette::Mid));
+  p.drawRect(rect().adjusted(0, 0, -1, -1));
+  p.setPen(palette().color(QPalette::Text));
+  const QRect r = rect().adjusted(6, 0, -6, 0);
+  // The middle goes, so that both the folder's start and the file name show.
+  p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter,
+             fontMetrics().elidedText(QDir::toNativeSeparators(path_), Qt::ElideMiddle, r.width()));
+}
+
+QString ElidedPathLabel::shownText() const {
+  return fontMetrics().elidedText(QDir::toNativeSeparators(path_), Qt::ElideMiddle,
+                                  rect().adjusted(6, 0, -6, 0).width());
+}
+
 ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Printable file"));
   setSubTitle(
@@ -32,12 +76,16 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   auto* layout = new QHBoxLayout(this);
   auto* side = new QVBoxLayout();
   auto* fileBox = new QGroupBox(tr("STL file"), this);
-  auto* ff = new QHBoxLayout(fileBox);
-  path_ = new QLineEdit(fileBox);
+  auto* ff = new QVBoxLayout(fileBox);
+  path_ = new ElidedPathLabel(fileBox);
   path_->setObjectName(QStringLiteral("stlPath"));
   auto* browse = new QPushButton(tr("Browse…"), fileBox);
-  ff->addWidget(path_, 1);
-  ff->addWidget(browse);
+  roomyButton(browse);
+  auto* browseRow = new QHBoxLayout();
+  browseRow->addStretch(1);
+  browseRow->addWidget(browse);
+  ff->addWidget(path_);
+  ff->addLayout(browseRow);
   side->addWidget(fileBox);
   write_ = new QPushButton(tr("Make printable and write STL"), this);
   write_->setObjectName(QStringLiteral("writeStl"));
@@ -53,6 +101,9 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   time_ = new QLabel(sliceBox);
   time_->setWordWrap(true);
   host_ = new QComboBox(sliceBox);
+  host_->setObjectName(QStringLiteral("printerHost"));
+  host_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  host_->setMinimumContentsLength(12);
   send_ = new QPushButton(tr("Send to printer host"), sliceBox);
   sf->addRow(slice_);
   sf->addRow(tr("Print time:"), time_);
@@ -61,15 +112,22 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   side->addWidget(sliceBox);
   side->addWidget(new TaskStatus(tasks_, this));
   side->addStretch(1);
-  layout->addLayout(side);
+  // The side column is wide enough for a path and the result; the view takes the rest.
+  auto* sideWidget = new QWidget(this);
+  sideWidget->setLayout(side);
+  side->setContentsMargins(0, 0, 0, 0);
+  sideWidget->setMinimumWidth(fontMetrics().averageCharWidth() * 52);
+  sideWidget->setMaximumWidth(fontMetrics().averageCharWidth() * 70);
+  layout->addWidget(sideWidget);
   view_ = new View3D(this);
+  view_->setObjectName(QStringLiteral("printView"));
   view_->setUnits(QStringLiteral("mm"));
   layout->addWidget(view_, 1);
 
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString p =
-        QFileDialog::getSaveFileName(this, tr("Write STL"), path_->text(), tr("STL files (*.stl)"));
-    if (!p.isEmpty()) path_->setText(p);
+        QFileDialog::getSaveFileName(this, tr("Write STL"), path(), tr("STL files (*.stl)"));
+    if (!p.isEmpty()) setPath(p);
   });
   connect(write_, &QPushButton::clicked, this, [this] { writeStl(); });
   connect(slice_, &QPushButton::clicked, this, [this] { slice(); });
@@ -82,7 +140,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   connect(tasks_, &TaskRunner::finished, this, [this] {
     const bool have = wizard_->state().printable != nullptr;
     slice_->setEnabled(have && slicerAvailable());
-    send_->setEnabled(have && host_->count() > 0);
+    send_->setEnabled(have && hasHost());
     write_->setEnabled(true);
     emit completeChanged();
   });
@@ -90,18 +148,50 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
 
 void ScaleExportPage::initializePage() {
   auto& s = wizard_->state();
-  if (path_->text().isEmpty())
-    path_->setText(wizard_->context().settings->lastFolder(QStringLiteral("print")) +
-                   QLatin1Char('/') + s.name + QStringLiteral(".stl"));
+  if (path().isEmpty())
+    setPath(wizard_->context().settings->lastFolder(QStringLiteral("print")) + QLatin1Char('/') +
+            s.name + QStringLiteral(".stl"));
   host_->clear();
-  for (const auto& h : wizard_->context().settings->printerHosts())
+  for (const auto& h : wizard_->context().settings->printerHosts()) {
     host_->addItem(h.name, h.url);
+    host_->setItemData(host_->count() - 1, h.url, Qt::ToolTipRole);
+  }
+  host_->setEnabled(hasHost());
+  if (!hasHost()) host_->addItem(tr("No printer host - add one in Settings"));
   slice_->setEnabled(false);
   send_->setEnabled(false);
   const bool slicer = slicerAvailable();
   slice_->setToolTip(slicer ? QString() : tr("PrusaSlicer is not installed"));
   time_->setText(slicer ? tr("slice to estimate") : tr("PrusaSlicer is not installed"));
-  result_->setText(tr("Printed size: %1").arg(QString::fromStdString(s.decision.describe())));
+  result_->setText(tr("Printed size (scaled model): %1\nThe printable shell is measured when it "
+                      "is written.")
+                       .arg(scaledSizeText(s.decision, locale())));
+  // Until the shell exists the preview shows the scaled model on the bed, so
+  // the page never opens on an empty view.
+  if (s.mesh) {
+    auto placed = std::make_shared<TriangleMesh>(
+        placedOnBed(*s.mesh, s.decision.factor * s.to_m * 1000.0, s.decision.rotate_90));
+    showOnBed(placed, QColor(150, 170, 165));
+  }
+}
+
+bool ScaleExportPage::hasHost() const {
+  return host_->count() > 0 && host_->itemData(0).isValid();
+}
+
+QString ScaleExportPage::path() const {
+  return path_->path();
+}
+
+void ScaleExportPage::setPath(const QString& path) {
+  path_->setPath(path);
+}
+
+void ScaleExportPage::showOnBed(std::shared_ptr<const TriangleMesh> mesh, const QColor& colour) {
+  view_->setOverlayMesh(QStringLiteral("print"), std::move(mesh), colour);
+  const Eigen::Vector3d v = wizard_->state().printer.build_volume_mm;
+  view_->setOverlayLines(QStringLiteral("volume"), buildVolumeEdges(v), QColor(80, 160, 255), 2.0);
+  view_->setStandardView(StandardView::Front);
 }
 
 void ScaleExportPage::cleanupPage() {
@@ -114,17 +204,12 @@ bool ScaleExportPage::isComplete() const {
 
 bool ScaleExportPage::writeStl() {
   auto& s = wizard_->state();
-  const QString path = path_->text();
+  const QString path = this->path();
   if (path.isEmpty() || !s.mesh) return false;
   auto mesh = s.mesh;
   const double factor_mm = s.decision.factor * s.to_m * 1000.0;
   const bool rotate = s.decision.rotate_90;
-  PrintableParams params;
-  params.resolution = s.resolution;
-  params.wall_thickness = s.wall_thickness_mm;
-  // The engine's defaults are metres; the shell is built at print size (mm).
-  params.base_cut = PrintableParams{}.base_cut * 1000.0;
-  params.drain_hole_diameter = PrintableParams{}.drain_hole_diameter * 1000.0;
+  const PrintableParams params = printableParams(s);
   struct Out {
     std::shared_ptr<TriangleMesh> mesh;
     PrintableReport report;
@@ -154,17 +239,21 @@ bool ScaleExportPage::writeStl() {
         const Vec3d size = out.mesh->bounds().size();
         const Eigen::Vector3d v = st.printer.build_volume_mm;
         const bool fits = (size.array() <= v.array() + 1e-6).all();
-        result_->setText(tr("Wrote %1\n%2 × %3 × %4 mm, %5 triangles; %6 the %7.")
-                             .arg(QDir::toNativeSeparators(path))
-                             .arg(size.x(), 0, 'f', 1)
-                             .arg(size.y(), 0, 'f', 1)
-                             .arg(size.z(), 0, 'f', 1)
-                             .arg(out.mesh->faces.size())
-                             .arg(fits ? tr("fits") : tr("does NOT fit"))
-                             .arg(QString::fromStdString(st.printer.name)));
-        view_->setOverlayMesh(QStringLiteral("print"), out.mesh, QColor(120, 200, 160));
-        view_->setStandardView(StandardView::Front);
-        wizard_->context().log->info(result_->text());
+        const QLocale loc = locale();
+        const QString shell =
+            tr("Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.")
+                .arg(loc.toString(size.x(), 'f', 1), loc.toString(size.y(), 'f', 1),
+                     loc.toString(size.z(), 'f', 1),
+                     loc.toString(qulonglong(out.mesh->faces.size())));
+        const QString printer = QString::fromStdString(st.printer.name);
+        result_->setText(shell + QLatin1Char('\n') +
+                         (fits ? tr("It fits the %1.").arg(printer)
+                               : tr("It does NOT fit the %1.").arg(printer)) +
+                         QLatin1Char('\n') + tr("Written to %1").arg(QFileInfo(path).fileName()));
+        result_->setToolTip(QDir::toNativeSeparators(path));
+        showOnBed(out.mesh, QColor(120, 200, 160));
+        wizard_->context().log->info(
+            tr("%1 written: %2").arg(QDir::toNativeSeparators(path), shell));
       });
 }
 
@@ -183,14 +272,14 @@ bool ScaleExportPage::slice() {
         wizard_->state().slice = r;
         time_->setText(tr("%1 (%2 layers, %3 g of filament)")
                            .arg(QString::fromStdString(r.print_time_text))
-                           .arg(r.layers)
-                           .arg(r.filament_g, 0, 'f', 1));
+                           .arg(locale().toString(r.layers))
+                           .arg(locale().toString(r.filament_g, 'f', 1)));
       });
 }
 
 bool ScaleExportPage::send() {
   auto& s = wizard_->state();
-  if (host_->currentIndex() < 0) return false;
+  if (!hasHost() || host_->currentIndex() < 0) return false;
   const QString name = host_->currentText();
   const std::string url = host_->currentData().toString().toStdString();
   // The key goes from the settings into the request only; nothing shows it.

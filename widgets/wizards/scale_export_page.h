@@ -3,16 +3,40 @@
 // slicing (PrusaSlicer, when installed) for the print-time estimate, and
 // sending the file to a printer host kept in the settings.
 
+#include <QColor>
+#include <QWidget>
 #include <QWizardPage>
+#include <memory>
+
+#include "engine/core/mesh.h"
 
 class QComboBox;
 class QLabel;
-class QLineEdit;
 class QPushButton;
 
 namespace headscan::studio {
 
 class ScaleWizard;
+
+/// A file path shown whole when it fits and elided in the middle when not
+/// (the folder's start and the file name stay), the full path as tooltip.
+class ElidedPathLabel : public QWidget {
+  Q_OBJECT
+ public:
+  using QWidget::QWidget;
+  void setPath(const QString& path);
+  const QString& path() const { return path_; }
+  /// What is drawn at the current width (tests).
+  QString shownText() const;
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  QString path_;
+};
 class TaskRunner;
 class View3D;
 
@@ -24,7 +48,14 @@ class ScaleExportPage : public QWizardPage {
   void cleanupPage() override;
   bool isComplete() const override;
 
-  QLineEdit* pathEdit() const { return path_; }
+  /// Where the STL is written (chosen with Browse…).
+  QString path() const;
+  void setPath(const QString& path);
+  ElidedPathLabel* pathLabel() const { return path_; }
+  QComboBox* hostCombo() const { return host_; }
+  View3D* view() const { return view_; }
+  /// Whether a printer host is stored (the combo shows a placeholder when not).
+  bool hasHost() const;
   /// Builds the printable shell and writes the STL to the path (worker).
   bool writeStl();
   bool slice();
@@ -34,7 +65,9 @@ class ScaleExportPage : public QWizardPage {
 
  private:
   ScaleWizard* wizard_;
-  QLineEdit* path_;
+  void showOnBed(std::shared_ptr<const TriangleMesh> mesh, const QColor& colour);
+
+  ElidedPathLabel* path_;
   QPushButton* write_;
   QPushButton* slice_;
   QPushButton* send_;

@@ -6,13 +6,17 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <vector>
 
 #include "widgets/document.h"
 #include "widgets/log_widget.h"
 #include "widgets/view3d.h"
 #include "widgets/wizards/scale_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -76,6 +80,7 @@ ScaleSetupPage::ScaleSetupPage(ScaleWizard* wizard) : QWizardPage(wizard), wizar
   pf->addRow(tr("Hollow, wall thickness:"), wall_);
   pf->addRow(tr("Grid resolution:"), resolution_);
   side->addWidget(pbox);
+  alignFormLabels({form, sf, pf});
   size_ = new QLabel(this);
   size_->setObjectName(QStringLiteral("finalSize"));
   size_->setWordWrap(true);
@@ -85,6 +90,10 @@ ScaleSetupPage::ScaleSetupPage(ScaleWizard* wizard) : QWizardPage(wizard), wizar
   f.setBold(true);
   size_->setFont(f);
   side->addWidget(size_);
+  size_note_ = new QLabel(this);
+  size_note_->setObjectName(QStringLiteral("sizeNote"));
+  size_note_->setWordWrap(true);
+  side->addWidget(size_note_);
   side->addStretch(1);
   layout->addLayout(side);
   view_ = new View3D(this);
@@ -95,8 +104,9 @@ ScaleSetupPage::ScaleSetupPage(ScaleWizard* wizard) : QWizardPage(wizard), wizar
   auto changed = [this] { update(); };
   for (QComboBox* c : {mesh_, units_, printer_, mode_})
     connect(c, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
-  for (QDoubleSpinBox* s : {height_, margin_, loop_})
+  for (QDoubleSpinBox* s : {height_, margin_, loop_, wall_})
     connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, changed);
+  connect(resolution_, qOverload<int>(&QSpinBox::valueChanged), this, changed);
 }
 
 void ScaleSetupPage::initializePage() {
@@ -118,12 +128,12 @@ void ScaleSetupPage::initializePage() {
   }
   for (std::size_t k = 0; k < profiles_.size(); ++k) {
     const auto& p = profiles_[k];
-    printer_->addItem(tr("%1 (%2 × %3 × %4 mm)")
-                          .arg(QString::fromStdString(p.name))
-                          .arg(p.build_volume_mm.x())
-                          .arg(p.build_volume_mm.y())
-                          .arg(p.build_volume_mm.z()),
-                      int(k));
+    const QLocale loc = locale();
+    printer_->addItem(
+        tr("%1 (%2 × %3 × %4 mm)")
+            .arg(QString::fromStdString(p.name), loc.toString(p.build_volume_mm.x()),
+                 loc.toString(p.build_volume_mm.y()), loc.toString(p.build_volume_mm.z())),
+        int(k));
   }
   update();
   view_->setStandardView(StandardView::Front);  // the model stands on the bed, z up
@@ -139,6 +149,7 @@ void ScaleSetupPage::update() {
   loop_->setEnabled(mode == ScaleMode::Paper);
   if (!l || !l->mesh || profiles_.empty() || p < 0 || p >= int(profiles_.size())) {
     size_->setText(tr("Choose a model and a printer."));
+    size_note_->clear();
     emit completeChanged();
     return;
   }
@@ -158,33 +169,38 @@ void ScaleSetupPage::update() {
     s.decision = chooseScale(size_m, s.printer, s.params);
   } catch (const std::exception& e) {
     size_->setText(QString::fromUtf8(e.what()));
+    size_note_->clear();
     emit completeChanged();
     return;
   }
   ok_ = s.decision.fits;
   const Eigen::Vector3d v = s.printer.build_volume_mm;
-  size_->setText((ok_ ? tr("Printed size: %1") : tr("Too large for this printer: %1"))
-                     .arg(QString::fromStdString(s.decision.describe())));
+  const QLocale loc = locale();
+  const QString size = scaledSizeText(s.decision, loc);
+  if (ok_) {
+    // What page 2 builds differs from the scaled box in two known ways: the
+    // base is cut flat (the shell is that much lower) and the surface is
+    // rebuilt on a voxel grid (within a voxel elsewhere).
+    s.wall_thickness_mm = wall_->value();
+    s.resolution = resolution_->value();
+    const PrintableParams pp = printableParams(s);
+    const double voxel = s.decision.size_mm.maxCoeff() / pp.resolution;
+    size_->setText(tr("Printed size (scaled model): %1").arg(size));
+    size_note_->setText(
+        tr("The printable shell of the next page is %1 mm lower (its base is cut flat) and "
+           "within a voxel (%2 mm) of this size otherwise.")
+            .arg(loc.toString(pp.base_cut, 'f', 1), loc.toString(voxel, 'f', 2)));
+  } else {
+    size_->setText(tr("Too large for this printer: %1").arg(size));
+    size_note_->clear();
+  }
   size_->setStyleSheet(ok_ ? QString() : QStringLiteral("color: #c0392b"));
   // The model at print size (mm) on the bed, and the build volume's edges.
   auto placed = std::make_shared<TriangleMesh>(
       placedOnBed(*l->mesh, s.decision.factor * s.to_m * 1000.0, s.decision.rotate_90));
   view_->setOverlayMesh(QStringLiteral("model"), placed,
                         ok_ ? QColor(120, 200, 160) : QColor(230, 110, 90));
-  const Eigen::Vector3d lo(-v.x() / 2, -v.y() / 2, 0), hi(v.x() / 2, v.y() / 2, v.z());
-  std::vector<std::pair<Vec3d, Vec3d>> edges;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b) {
-        Vec3d p0, p1;
-        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-        p0[axis] = lo[axis];
-        p1[axis] = hi[axis];
-        p0[u] = p1[u] = a ? hi[u] : lo[u];
-        p0[w] = p1[w] = b ? hi[w] : lo[w];
-        edges.emplace_back(p0, p1);
-      }
-  view_->setOverlayLines(QStringLiteral("volume"), edges, QColor(80, 160, 255), 2.0);
+  view_->setOverlayLines(QStringLiteral("volume"), buildVolumeEdges(v), QColor(80, 160, 255), 2.0);
   view_->render();
   emit completeChanged();
 }

@@ -31,6 +31,7 @@ class ScaleSetupPage : public QWizardPage {
   QComboBox* unitsCombo() const { return units_; }
   QDoubleSpinBox* heightSpin() const { return height_; }
   QLabel* sizeLabel() const { return size_; }
+  QLabel* sizeNote() const { return size_note_; }
   View3D* view() const { return view_; }
 
  private:
@@ -48,6 +49,7 @@ class ScaleSetupPage : public QWizardPage {
   QDoubleSpinBox* wall_;
   QSpinBox* resolution_;
   QLabel* size_;
+  QLabel* size_note_;  // how the printable shell will differ from the scaled box
   View3D* view_;
   bool ok_ = false;
 };

@@ -1,10 +1,12 @@
 #include "widgets/wizards/scale_wizard.h"
 
 #include <Eigen/Geometry>
+#include <QLocale>
 #include <cmath>
 
 #include "widgets/document.h"
 #include "widgets/log_widget.h"
+#include "widgets/translations.h"
 #include "widgets/undo_commands.h"
 #include "widgets/wizards/scale_export_page.h"
 #include "widgets/wizards/scale_setup_page.h"
@@ -23,10 +25,47 @@ TriangleMesh placedOnBed(const TriangleMesh& mesh, double factor, bool rotate_90
   return m;
 }
 
+std::vector<std::pair<Vec3d, Vec3d>> buildVolumeEdges(const Eigen::Vector3d& v) {
+  const Eigen::Vector3d lo(-v.x() / 2, -v.y() / 2, 0), hi(v.x() / 2, v.y() / 2, v.z());
+  std::vector<std::pair<Vec3d, Vec3d>> edges;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        Vec3d p0, p1;
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        p0[axis] = lo[axis];
+        p1[axis] = hi[axis];
+        p0[u] = p1[u] = a ? hi[u] : lo[u];
+        p0[w] = p1[w] = b ? hi[w] : lo[w];
+        edges.emplace_back(p0, p1);
+      }
+  return edges;
+}
+
+PrintableParams printableParams(const ScaleState& state) {
+  PrintableParams params;
+  params.resolution = state.resolution;
+  params.wall_thickness = state.wall_thickness_mm;
+  params.base_cut = PrintableParams{}.base_cut * 1000.0;
+  params.drain_hole_diameter = PrintableParams{}.drain_hole_diameter * 1000.0;
+  return params;
+}
+
+QString scaledSizeText(const ScaleDecision& d, const QLocale& locale) {
+  const QString size =
+      ScaleWizard::tr("%1 × %2 × %3 mm (scale %4)")
+          .arg(locale.toString(d.size_mm.x(), 'f', 1), locale.toString(d.size_mm.y(), 'f', 1),
+               locale.toString(d.size_mm.z(), 'f', 1), locale.toString(d.factor, 'f', 4));
+  return d.rotate_90 ? ScaleWizard::tr("%1, turned 90°").arg(size) : size;
+}
+
 ScaleWizard::ScaleWizard(const StudioContext& context, QWidget* parent)
     : QWizard(parent), context_(context) {
   setObjectName(QStringLiteral("scaleWizard"));
   setWindowTitle(tr("Scale to printer"));
+  // Numbers in the language's own form (a decimal comma in French), in the
+  // spin boxes and in the texts (the pages format with locale()).
+  setLocale(QLocale(installedLanguage()));
   setup_ = new ScaleSetupPage(this);
   export_ = new ScaleExportPage(this);
   setPage(SetupPage, setup_);

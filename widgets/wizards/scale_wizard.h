@@ -6,9 +6,13 @@
 // estimated print time, and sending to a printer host. The engine's
 // engine/print does all of it; the pages only ask and show.
 
+#include <QLocale>
+#include <QString>
 #include <QWizard>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "engine/print/printable.h"
 #include "engine/print/printer_profile.h"
@@ -59,5 +63,19 @@ class ScaleWizard : public QWizard {
 /// The mesh scaled by `factor` (and turned 90 degrees about z when asked),
 /// its base on z = 0 and its box centred on x = y = 0: how it sits on the bed.
 TriangleMesh placedOnBed(const TriangleMesh& mesh, double factor, bool rotate_90);
+
+/// The twelve edges of a build volume (mm), its floor centred on x = y = 0,
+/// as placedOnBed() puts the model.
+std::vector<std::pair<Vec3d, Vec3d>> buildVolumeEdges(const Eigen::Vector3d& volume_mm);
+
+/// The parameters of the printable shell the export page builds: the grid
+/// and the wall of the setup page, the engine's base cut and drain hole at
+/// print size (the engine's defaults are metres, the shell is millimetres).
+PrintableParams printableParams(const ScaleState& state);
+
+/// "226,6 × 132,6 × 246,0 mm (scale 0,5515)" written in `locale`, with
+/// ", turned 90°" when the decision turns the model: the scaled model's box,
+/// before the shell is built.
+QString scaledSizeText(const ScaleDecision& decision, const QLocale& locale);
 
 }  // namespace headscan::studio
