@@ -1,10 +1,16 @@
 #pragma once
 // The log: engine warnings, task results and errors, time-stamped, shown in
 // a dock. `Log` is the sink anyone may write to; `LogWidget` shows it.
+// The level word ("info", "avertissement") follows the language, lines
+// already written included; a message keeps the language it was written in
+// (the studio's own messages are translated when written; the engine's
+// messages, InputError texts for example, are English).
 
+#include <QList>
 #include <QObject>
 #include <QPlainTextEdit>
 #include <QStringList>
+#include <QTime>
 
 namespace headscan::studio {
 
@@ -17,20 +23,37 @@ class Log : public QObject {
   void warning(const QString& text) { add(Warning, text); }
   void error(const QString& text) { add(Error, text); }
   void add(Level level, const QString& text);
-  /// Every line so far, "hh:mm:ss level: text" (tests, copy to clipboard).
-  const QStringList& lines() const { return lines_; }
+  /// Every line so far, "hh:mm:ss level: text" in the present language
+  /// (tests, copy to clipboard).
+  QStringList lines() const;
+  /// One line as lines() writes it.
+  struct Entry {
+    Level level;
+    QTime time;
+    QString text;
+  };
+  const QList<Entry>& entries() const { return entries_; }
+  static QString format(const Entry& e);
 
  signals:
   void added(int level, const QString& line);
 
  private:
-  QStringList lines_;
+  QList<Entry> entries_;
 };
 
 class LogWidget : public QPlainTextEdit {
   Q_OBJECT
  public:
   explicit LogWidget(Log* log, QWidget* parent = nullptr);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void append(int level, const QString& line);
+  void rebuild();
+  Log* log_;
 };
 
 }  // namespace headscan::studio

@@ -416,6 +416,18 @@ void MainWindow::retranslate() {
   history_dock_->setWindowTitle(tr("History"));
   log_dock_->setWindowTitle(tr("Log"));
   history_->setEmptyLabel(tr("<empty>"));
+  // The bust's layer keeps its default name in the new language (a name the
+  // technician gave stays as it is).
+  const QString bust = tr("Procedural bust");
+  if (!bust_name_.isEmpty() && bust_name_ != bust)
+    for (int id : doc_->ids())
+      if (const Layer* l = doc_->find(id); l && l->name == bust_name_) doc_->setName(id, bust);
+  bust_name_ = bust;
+  // History entries are rebuilt from their commands' arguments; the view
+  // only rereads them when it is given its stack again.
+  StudioCommand::retranslateStack(doc_->undoStack());
+  history_->setStack(nullptr);
+  history_->setStack(doc_->undoStack());
   hint_->setText(tr("Left drag: orbit · middle drag: pan · wheel: zoom · M: measure"));
 }
 
@@ -547,6 +559,7 @@ bool MainWindow::addProceduralBust() {
       [this](std::shared_ptr<TriangleMesh>& mesh) {
         Layer layer;
         layer.name = tr("Procedural bust");
+        bust_name_ = layer.name;
         layer.kind = LayerKind::Mesh;
         layer.colour = QColor(224, 190, 160);
         layer.mesh = mesh;

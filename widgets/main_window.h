@@ -113,6 +113,7 @@ class MainWindow : public QMainWindow {
   QToolBar* toolbar_ = nullptr;
   QLabel* hint_ = nullptr;
   QStringList pending_;  // paths to open after the running task
+  QString bust_name_;    // the bust layer's default name in the present language
 };
 
 }  // namespace headscan::studio

@@ -15,8 +15,9 @@ namespace headscan::studio {
 namespace {
 /// Lengths as people read them: millimetres for metre layers.
 QString length(double v, const QString& units) {
-  if (units == QLatin1String("m")) return PropertiesPanel::tr("%1 mm").arg(v * 1000.0, 0, 'f', 1);
-  return QStringLiteral("%1 %2").arg(v, 0, 'g', 5).arg(units);
+  if (units == QLatin1String("m"))
+    return PropertiesPanel::tr("%1 mm").arg(QLocale().toString(v * 1000.0, 'f', 1));
+  return QStringLiteral("%1 %2").arg(QLocale().toString(v, 'g', 5), units);
 }
 }  // namespace
 
@@ -45,15 +46,27 @@ PropertiesPanel::PropertiesPanel(Document* doc, QWidget* parent) : QWidget(paren
     if (!l || l->mesh != stats_mesh_) return;  // a newer layer is shown
     const MeshStats s = stats_.result();
     setRow(QStringLiteral("area"), tr("Area"),
-           l->units == QLatin1String("m") ? tr("%1 cm²").arg(s.area * 1e4, 0, 'f', 1)
-                                          : QString::number(s.area, 'g', 5));
+           l->units == QLatin1String("m")
+               ? tr("%1 cm²").arg(QLocale().toString(s.area * 1e4, 'f', 1))
+               : QLocale().toString(s.area, 'g', 5));
     setRow(QStringLiteral("volume"), tr("Volume"),
-           l->units == QLatin1String("m") ? tr("%1 cm³").arg(s.volume * 1e6, 0, 'f', 1)
-                                          : QString::number(s.volume, 'g', 5));
-    setRow(QStringLiteral("components"), tr("Components"), QString::number(s.components));
+           l->units == QLatin1String("m")
+               ? tr("%1 cm³").arg(QLocale().toString(s.volume * 1e6, 'f', 1))
+               : QLocale().toString(s.volume, 'g', 5));
+    setRow(QStringLiteral("components"), tr("Components"),
+           QLocale().toString(qulonglong(s.components)));
     setRow(QStringLiteral("watertight"), tr("Watertight"), s.watertight ? tr("yes") : tr("no"));
-    setRow(QStringLiteral("boundary"), tr("Boundary edges"), QString::number(s.boundary_edges));
+    setRow(QStringLiteral("boundary"), tr("Boundary edges"),
+           QLocale().toString(qulonglong(s.boundary_edges)));
     emit statsReady();
+  });
+  stats_delay_.setSingleShot(true);
+  stats_delay_.setInterval(400);
+  connect(&stats_delay_, &QTimer::timeout, this, [this] {
+    const Layer* l = doc_ ? doc_->find(shown_) : nullptr;
+    if (!l || !l->mesh || l->mesh != stats_mesh_) return;
+    auto mesh = l->mesh;
+    stats_.setFuture(QtConcurrent::run([mesh] { return computeMeshStats(*mesh); }));
   });
   showLayer(doc->currentLayer());
 }
@@ -124,16 +137,18 @@ void PropertiesPanel::showLayer(int id) {
   if (const auto& c = l->comparison) {
     setRow(QStringLiteral("reference"), tr("Reference"), c->reference);
     setRow(QStringLiteral("hausdorff"), tr("Hausdorff distance"),
-           tr("%1 mm").arg(c->hausdorff_mm, 0, 'f', 3));
+           tr("%1 mm").arg(QLocale().toString(c->hausdorff_mm, 'f', 3)));
     setRow(QStringLiteral("mean"), tr("Mean (A → B)"),
-           tr("%1 mm").arg(c->a_to_b_mean_mm, 0, 'f', 3));
-    setRow(QStringLiteral("rms"), tr("RMS (A → B)"), tr("%1 mm").arg(c->a_to_b_rms_mm, 0, 'f', 3));
+           tr("%1 mm").arg(QLocale().toString(c->a_to_b_mean_mm, 'f', 3)));
+    setRow(QStringLiteral("rms"), tr("RMS (A → B)"),
+           tr("%1 mm").arg(QLocale().toString(c->a_to_b_rms_mm, 'f', 3)));
   }
   if (l->mesh && !l->mesh->empty()) {
     setRow(QStringLiteral("watertight"), tr("Watertight"), tr("computing…"));
     stats_mesh_ = l->mesh;
-    auto mesh = l->mesh;
-    stats_.setFuture(QtConcurrent::run([mesh] { return computeMeshStats(*mesh); }));
+    // Started a moment later, so that on start-up the statistics of the bust
+    // do not take a processor from its first frame.
+    stats_delay_.start();
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <QFutureWatcher>
 #include <QPointer>
+#include <QTimer>
 #include <QWidget>
 #include <map>
 #include <memory>
@@ -49,6 +50,7 @@ class PropertiesPanel : public QWidget {
   std::map<QString, std::pair<QLabel*, QLabel*>> rows_;
   QFutureWatcher<MeshStats> stats_;
   std::shared_ptr<const TriangleMesh> stats_mesh_;
+  QTimer stats_delay_;
 };
 
 }  // namespace headscan::studio

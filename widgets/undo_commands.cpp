@@ -1,10 +1,19 @@
 #include "widgets/undo_commands.h"
 
+#include <QUndoStack>
+
 namespace headscan::studio {
 
+void StudioCommand::retranslateStack(const QUndoStack* stack) {
+  for (int i = 0; i < stack->count(); ++i)
+    // The stack hands out const commands; the text is all that changes.
+    if (auto* c = dynamic_cast<StudioCommand*>(const_cast<QUndoCommand*>(stack->command(i))))
+      c->retranslate();
+}
+
 AddLayerCommand::AddLayerCommand(Document* doc, Layer layer, QUndoCommand* parent)
-    : QUndoCommand(parent), doc_(doc), layer_(std::move(layer)) {
-  setText(QObject::tr("Add layer \"%1\"").arg(layer_.name));
+    : StudioCommand(parent), doc_(doc), layer_(std::move(layer)) {
+  setTextFunction([this] { return QObject::tr("Add layer \"%1\"").arg(layer_.name); });
 }
 
 void AddLayerCommand::redo() {
@@ -19,10 +28,11 @@ void AddLayerCommand::undo() {
 }
 
 RemoveLayerCommand::RemoveLayerCommand(Document* doc, int id, QUndoCommand* parent)
-    : QUndoCommand(parent), doc_(doc) {
+    : StudioCommand(parent), doc_(doc) {
   layer_.id = id;
   const Layer* l = doc->find(id);
-  setText(QObject::tr("Delete layer \"%1\"").arg(l ? l->name : QString()));
+  setTextFunction(
+      [name = l ? l->name : QString()] { return QObject::tr("Delete layer \"%1\"").arg(name); });
 }
 
 void RemoveLayerCommand::redo() {
@@ -38,18 +48,20 @@ void RemoveLayerCommand::undo() {
 
 SetVisibilityCommand::SetVisibilityCommand(Document* doc, int id, bool visible,
                                            QUndoCommand* parent)
-    : QUndoCommand(parent), doc_(doc), id_(id), visible_(visible) {
+    : StudioCommand(parent), doc_(doc), id_(id), visible_(visible) {
   const Layer* l = doc->find(id);
-  setText((visible ? QObject::tr("Show \"%1\"") : QObject::tr("Hide \"%1\""))
-              .arg(l ? l->name : QString()));
+  setTextFunction([visible, name = l ? l->name : QString()] {
+    return (visible ? QObject::tr("Show \"%1\"") : QObject::tr("Hide \"%1\"")).arg(name);
+  });
 }
 
 SetColourCommand::SetColourCommand(Document* doc, int id, const QColor& colour,
                                    QUndoCommand* parent)
-    : QUndoCommand(parent), doc_(doc), id_(id), new_(colour) {
+    : StudioCommand(parent), doc_(doc), id_(id), new_(colour) {
   const Layer* l = doc->find(id);
   old_ = l ? l->colour : colour;
-  setText(QObject::tr("Colour of \"%1\"").arg(l ? l->name : QString()));
+  setTextFunction(
+      [name = l ? l->name : QString()] { return QObject::tr("Colour of \"%1\"").arg(name); });
 }
 
 bool SetColourCommand::mergeWith(const QUndoCommand* other) {
@@ -61,10 +73,10 @@ bool SetColourCommand::mergeWith(const QUndoCommand* other) {
 
 RenameLayerCommand::RenameLayerCommand(Document* doc, int id, const QString& name,
                                        QUndoCommand* parent)
-    : QUndoCommand(parent), doc_(doc), id_(id), new_(name) {
+    : StudioCommand(parent), doc_(doc), id_(id), new_(name) {
   const Layer* l = doc->find(id);
   old_ = l ? l->name : QString();
-  setText(QObject::tr("Rename \"%1\" to \"%2\"").arg(old_, new_));
+  setTextFunction([this] { return QObject::tr("Rename \"%1\" to \"%2\"").arg(old_, new_); });
 }
 
 ReplaceGeometryCommand::ReplaceGeometryCommand(Document* doc, int id,
@@ -72,7 +84,15 @@ ReplaceGeometryCommand::ReplaceGeometryCommand(Document* doc, int id,
                                                std::shared_ptr<const PointCloud> cloud,
                                                bool use_vertex_colours, const QString& text,
                                                QUndoCommand* parent)
-    : QUndoCommand(text, parent),
+    : ReplaceGeometryCommand(doc, id, std::move(mesh), std::move(cloud), use_vertex_colours,
+                             std::function<QString()>([text] { return text; }), parent) {}
+
+ReplaceGeometryCommand::ReplaceGeometryCommand(Document* doc, int id,
+                                               std::shared_ptr<const TriangleMesh> mesh,
+                                               std::shared_ptr<const PointCloud> cloud,
+                                               bool use_vertex_colours,
+                                               std::function<QString()> text, QUndoCommand* parent)
+    : StudioCommand(parent),
       doc_(doc),
       id_(id),
       new_mesh_(std::move(mesh)),
@@ -83,6 +103,7 @@ ReplaceGeometryCommand::ReplaceGeometryCommand(Document* doc, int id,
     old_cloud_ = l->cloud;
     old_vc_ = l->use_vertex_colours;
   }
+  setTextFunction(std::move(text));
 }
 
 void ReplaceGeometryCommand::redo() {

@@ -5,12 +5,35 @@
 // go both ways; geometry is shared, so undo costs no copy.
 
 #include <QUndoCommand>
+#include <functional>
 
 #include "widgets/document.h"
 
 namespace headscan::studio {
 
-class AddLayerCommand : public QUndoCommand {
+/// A document edit whose text (History dock, Edit menu) follows the
+/// language: the text is built by a function of the command's own
+/// arguments, called again by retranslate() when the language changes.
+class StudioCommand : public QUndoCommand {
+ public:
+  explicit StudioCommand(QUndoCommand* parent = nullptr) : QUndoCommand(parent) {}
+  /// Sets the text now and whenever retranslate() is called.
+  void setTextFunction(std::function<QString()> text) {
+    text_ = std::move(text);
+    retranslate();
+  }
+  void retranslate() {
+    if (text_) setText(text_());
+  }
+  /// Calls retranslate() on every StudioCommand of `stack` (main window, on
+  /// a language change).
+  static void retranslateStack(const QUndoStack* stack);
+
+ private:
+  std::function<QString()> text_;
+};
+
+class AddLayerCommand : public StudioCommand {
  public:
   AddLayerCommand(Document* doc, Layer layer, QUndoCommand* parent = nullptr);
   void redo() override;
@@ -24,7 +47,7 @@ class AddLayerCommand : public QUndoCommand {
   int row_ = -1;
 };
 
-class RemoveLayerCommand : public QUndoCommand {
+class RemoveLayerCommand : public StudioCommand {
  public:
   RemoveLayerCommand(Document* doc, int id, QUndoCommand* parent = nullptr);
   void redo() override;
@@ -36,7 +59,7 @@ class RemoveLayerCommand : public QUndoCommand {
   int row_ = -1;
 };
 
-class SetVisibilityCommand : public QUndoCommand {
+class SetVisibilityCommand : public StudioCommand {
  public:
   SetVisibilityCommand(Document* doc, int id, bool visible, QUndoCommand* parent = nullptr);
   void redo() override { doc_->setVisible(id_, visible_); }
@@ -48,7 +71,7 @@ class SetVisibilityCommand : public QUndoCommand {
   bool visible_;
 };
 
-class SetColourCommand : public QUndoCommand {
+class SetColourCommand : public StudioCommand {
  public:
   SetColourCommand(Document* doc, int id, const QColor& colour, QUndoCommand* parent = nullptr);
   void redo() override { doc_->setColour(id_, new_); }
@@ -63,7 +86,7 @@ class SetColourCommand : public QUndoCommand {
   QColor old_, new_;
 };
 
-class RenameLayerCommand : public QUndoCommand {
+class RenameLayerCommand : public StudioCommand {
  public:
   RenameLayerCommand(Document* doc, int id, const QString& name, QUndoCommand* parent = nullptr);
   void redo() override { doc_->setName(id_, new_); }
@@ -76,12 +99,17 @@ class RenameLayerCommand : public QUndoCommand {
 };
 
 /// Replaces a layer's mesh (and point cloud), e.g. after a crop or a scale;
-/// `text` names the edit in the Edit menu ("Crop head").
-class ReplaceGeometryCommand : public QUndoCommand {
+/// `text` names the edit in the Edit menu ("Crop head"); give it as a
+/// function (`[] { return tr("Crop head"); }`) for a text that follows
+/// the language.
+class ReplaceGeometryCommand : public StudioCommand {
  public:
   ReplaceGeometryCommand(Document* doc, int id, std::shared_ptr<const TriangleMesh> mesh,
                          std::shared_ptr<const PointCloud> cloud, bool use_vertex_colours,
                          const QString& text, QUndoCommand* parent = nullptr);
+  ReplaceGeometryCommand(Document* doc, int id, std::shared_ptr<const TriangleMesh> mesh,
+                         std::shared_ptr<const PointCloud> cloud, bool use_vertex_colours,
+                         std::function<QString()> text, QUndoCommand* parent = nullptr);
   void redo() override;
   void undo() override;
 

@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFontDatabase>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QSet>
@@ -207,10 +208,70 @@ class MainWindowTest : public QObject {
     v->addMeasurePoint(Vec3d(0.3, 0.4, 0));
     QVERIFY(v->measuredDistance());
     QCOMPARE(*v->measuredDistance(), 0.5);
-    test::saveScreenshot(w_.get(), QStringLiteral("main-window-measure"));
     w_->action(QStringLiteral("measure"))->trigger();
     QVERIFY(!v->measuring());
     QVERIFY(!v->measuredDistance());
+  }
+
+  // Two clicks on a known surface by screen position: the points are picked
+  // on the mesh (a cell picker), not on the focal plane, and the label shows
+  // millimetres for a metre layer. Two squares 5 cm apart in depth: a picker
+  // of world points on the focal plane would miss the depth and be 10% short.
+  void measuresTrueDistanceBetweenClickedSurfacePoints() {
+    View3D* v = w_->view();
+    const int before = doc()->count();
+    for (int id : doc()->ids())
+      doc()->setVisible(id, false);
+    auto steps = std::make_shared<TriangleMesh>();
+    auto square = [&](double x0, double y) {
+      const int base = int(steps->vertices.size());
+      for (double dz : {0.0, 0.1})
+        for (double dx : {0.0, 0.1})
+          steps->vertices.push_back(Vec3f(float(x0 + dx), float(y), float(dz)));
+      // Wound to face +y (towards the front view's camera).
+      steps->faces.push_back(Vec3i(base, base + 2, base + 1));
+      steps->faces.push_back(Vec3i(base + 1, base + 2, base + 3));
+    };
+    square(-0.1, 0.0);
+    square(0.0, 0.05);
+    steps->computeVertexNormals();
+    Layer layer;
+    layer.name = QStringLiteral("steps");
+    layer.mesh = steps;
+    doc()->undoStack()->push(new AddLayerCommand(doc(), layer));
+    v->setStandardView(StandardView::Front);
+    v->frameBox(steps->bounds());
+    v->render();
+    QTest::qWait(200);
+
+    const Vec3d a(-0.05, 0.0, 0.05), b(0.05, 0.05, 0.05);
+    const double truth = (a - b).norm();  // 0.1118 m
+    auto screenOf = [v](const Vec3d& p) {
+      AxisBox box;
+      box.extend(p);
+      return v->projectedBox(box).center().toPoint();
+    };
+    w_->action(QStringLiteral("measure"))->trigger();
+    auto* gl = v->findChild<QVTKOpenGLNativeWidget*>();
+    QVERIFY(gl);
+    QTest::mouseClick(gl, Qt::LeftButton, Qt::NoModifier, screenOf(a));
+    QTest::mouseClick(gl, Qt::LeftButton, Qt::NoModifier, screenOf(b));
+    QVERIFY(v->measuredDistance());
+    QVERIFY2(std::abs(*v->measuredDistance() - truth) < 0.01 * truth,
+             qPrintable(QString::number(*v->measuredDistance())));
+    auto* label = v->findChild<QLabel*>(QStringLiteral("measureLabel"));
+    QVERIFY(label);
+    QCOMPARE(label->text(), View3D::tr("Distance: %1 mm")
+                                .arg(QLocale().toString(*v->measuredDistance() * 1000.0, 'f', 1)));
+    QVERIFY(label->text().contains(QStringLiteral("111.")));
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-measure"));
+
+    w_->action(QStringLiteral("measure"))->trigger();
+    doc()->undoStack()->undo();
+    QCOMPARE(doc()->count(), before);
+    for (int id : doc()->ids())
+      doc()->setVisible(id, true);
+    v->resetCamera();
   }
 
   void standardViewsShowDifferentSides() {
