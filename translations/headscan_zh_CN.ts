@@ -1070,7 +1070,7 @@
     <message>
         <source>%1 %2: %3</source>
         <extracomment>A log line: time, level, message (&quot;14:02:11 info: Saved bust&quot;).</extracomment>
-        <translation type="unfinished">%1：%3 {1 %2:?}</translation>
+        <translation>%1 %2：%3</translation>
     </message>
 </context>
 <context>
