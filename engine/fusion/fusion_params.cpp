@@ -47,6 +47,7 @@ nlohmann::json FusionParams::toJson() const {
                {"prior_in_icp", pose.prior_in_icp},
                {"prior_sigma_rotation_deg", pose.prior_sigma_rotation_deg},
                {"prior_sigma_translation_m", pose.prior_sigma_translation_m},
+               {"prior_sigma_scale", pose.prior_sigma_scale},
                {"icp_weight", pose.icp_weight},
                {"hardware_weight", pose.hardware_weight},
                {"mode", toString(pose.mode)}};
@@ -131,6 +132,7 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(q, "prior_in_icp", p.pose.prior_in_icp, source, "pose");
     readField(q, "prior_sigma_rotation_deg", p.pose.prior_sigma_rotation_deg, source, "pose");
     readField(q, "prior_sigma_translation_m", p.pose.prior_sigma_translation_m, source, "pose");
+    readField(q, "prior_sigma_scale", p.pose.prior_sigma_scale, source, "pose");
     readField(q, "icp_weight", p.pose.icp_weight, source, "pose");
     readField(q, "hardware_weight", p.pose.hardware_weight, source, "pose");
     std::string mode = toString(p.pose.mode);
@@ -182,6 +184,8 @@ std::string FusionParams::validate() const {
   else if (!finitePositive(pose.prior_sigma_rotation_deg) ||
            !finitePositive(pose.prior_sigma_translation_m))
     why << "pose.prior_sigma_rotation_deg and pose.prior_sigma_translation_m must be positive";
+  else if (!(pose.prior_sigma_scale >= 0) || !std::isfinite(pose.prior_sigma_scale))
+    why << "pose.prior_sigma_scale " << pose.prior_sigma_scale << " must be finite and >= 0";
   else if (!(loss.min_inlier_ratio >= 0 && loss.min_inlier_ratio <= 1) ||
            !(loss.min_valid_fraction >= 0 && loss.min_valid_fraction <= 1))
     why << "loss ratios must be in [0, 1]";

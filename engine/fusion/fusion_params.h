@@ -93,6 +93,12 @@ struct PoseFusionParams {
   /// filter transients and slip do not pull ICP off the surface.
   double prior_sigma_rotation_deg = 0.3;
   double prior_sigma_translation_m = 0.003;
+  /// When the hardware gives its motion's own per-axis sigmas
+  /// (HardwarePoseEstimator::motionBetween, as `reconstruct` passes them),
+  /// the prior uses those times this factor instead of the fixed sigmas
+  /// above (0 = always the fixed ones). The fixed sigmas stay for callers
+  /// without an error model (the live wizard, tests).
+  double prior_sigma_scale = 1.0;
   /// The blend after ICP (the paper's 0.8 ICP / 0.2 hardware; a mode, not the
   /// default: blending the absolute hardware pose pulls the model off its surface).
   double icp_weight = 1.0;

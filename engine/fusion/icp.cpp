@@ -123,8 +123,8 @@ void priorTerm(const IcpPrior& prior, const Pose& T, Mat6& info, Vec6& e) {
   Mat6 M = Mat6::Identity();
   M.block<3, 3>(3, 0) = -skew(T.translation());
   Vec6 d;
-  d.head<3>().setConstant(1.0 / (prior.sigma_rotation_rad * prior.sigma_rotation_rad));
-  d.tail<3>().setConstant(1.0 / (prior.sigma_translation_m * prior.sigma_translation_m));
+  d.head<3>() = prior.sigma_rotation_rad.array().square().inverse();
+  d.tail<3>() = prior.sigma_translation_m.array().square().inverse();
   info = M.transpose() * d.asDiagonal() * M;
 }
 

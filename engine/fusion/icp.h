@@ -36,12 +36,13 @@ struct ModelView {
 };
 
 /// A Gaussian prior on the frame's pose for MAP ICP: `pose` (T_world_camera)
-/// with per-axis standard deviations of the rotation about the camera
-/// centre (radians, world axes) and of the camera centre's position (metres).
+/// with per-WORLD-axis standard deviations of the rotation about the camera
+/// centre (radians) and of the camera centre's position (metres), as
+/// `HardwareMotion::sigma` gives them. Precondition: every sigma > 0.
 struct IcpPrior {
   Pose pose = Pose::Identity();
-  double sigma_rotation_rad = 0.005;
-  double sigma_translation_m = 0.003;
+  Eigen::Vector3d sigma_rotation_rad = Eigen::Vector3d::Constant(0.005);
+  Eigen::Vector3d sigma_translation_m = Eigen::Vector3d::Constant(0.003);
 };
 
 /// Aligns `frame` (camera-frame pyramid) to `model`, starting from `initial`

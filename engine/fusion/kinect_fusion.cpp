@@ -87,8 +87,8 @@ Pose KinectFusion::predictPose(const std::optional<Pose>& hw) const {
 }
 
 FrameResult KinectFusion::processFrame(const DepthImage& depth,
-                                       const std::optional<Pose>& hardware_pose_in,
-                                       int frame_index) {
+                                       const std::optional<Pose>& hardware_pose_in, int frame_index,
+                                       const std::optional<PoseSigma>& hardware_motion_sigma) {
   FrameResult out;
   out.record.frame = frame_index;
   std::optional<Pose> hw;
@@ -131,8 +131,20 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
       const ModelView model{&model_vertices_, &model_normals_, camera_, model_pose_};
       IcpPrior map_prior;
       map_prior.pose = prior;
-      map_prior.sigma_rotation_rad = params_.pose.prior_sigma_rotation_deg * M_PI / 180.0;
-      map_prior.sigma_translation_m = params_.pose.prior_sigma_translation_m;
+      map_prior.sigma_rotation_rad.setConstant(params_.pose.prior_sigma_rotation_deg * M_PI /
+                                               180.0);
+      map_prior.sigma_translation_m.setConstant(params_.pose.prior_sigma_translation_m);
+      const double scale = params_.pose.prior_sigma_scale;
+      if (hardware_motion_sigma && scale > 0) {
+        const Eigen::Vector3d r = scale * hardware_motion_sigma->rotation_rad;
+        const Eigen::Vector3d t = scale * hardware_motion_sigma->translation_m;
+        // A sigma of 0 would make the prior a hard constraint and a NaN
+        // would poison the solve: such a model is not used at all.
+        if (r.allFinite() && t.allFinite() && r.minCoeff() > 0 && t.minCoeff() > 0) {
+          map_prior.sigma_rotation_rad = r;
+          map_prior.sigma_translation_m = t;
+        }
+      }
       const bool use_prior = hw && prev_hw_ && params_.pose.prior_in_icp;
       icp =
           alignFrameToModel(pyramid_, model, prior, params_.icp, use_prior ? &map_prior : nullptr);

@@ -16,6 +16,7 @@
 #include "engine/fusion/depth_pyramid.h"
 #include "engine/fusion/fusion_params.h"
 #include "engine/fusion/icp.h"
+#include "engine/fusion/pose_blend.h"
 #include "engine/fusion/tsdf_volume.h"
 #include "engine/session/session.h"
 
@@ -61,9 +62,15 @@ class KinectFusion {
 
   /// Processes one frame. `hardware_pose` (T_world_camera from IMU and
   /// odometry, time-aligned to this frame) is optional; it is ignored when
-  /// params.pose.use_hardware is false.
+  /// params.pose.use_hardware is false. `hardware_motion_sigma` (optional)
+  /// is the 1-sigma per world axis of the hardware's motion since the
+  /// hardware pose of the previous call (HardwarePoseEstimator::motionBetween):
+  /// with params.pose.prior_sigma_scale > 0 it sets the MAP prior's
+  /// information instead of the fixed prior sigmas. Sigmas that are not
+  /// finite and positive are ignored (the fixed ones are used).
   FrameResult processFrame(const DepthImage& depth, const std::optional<Pose>& hardware_pose,
-                           int frame_index);
+                           int frame_index,
+                           const std::optional<PoseSigma>& hardware_motion_sigma = std::nullopt);
 
   /// Fuses one frame at a pose given from outside (no tracking): with the
   /// ground-truth poses this measures the floor that the volume, the sensor

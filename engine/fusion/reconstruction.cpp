@@ -193,6 +193,7 @@ ReconstructionResult reconstructSession(
   const int frames = options.max_frames > 0 ? std::min(options.max_frames, session.frameCount())
                                             : session.frameCount();
   std::vector<double> total, filter, icp, integ, ray, cpu;
+  std::optional<double> prev_hw_t;  // time of the last frame processFrame saw
   for (int i = 0; i < frames; ++i) {
     progress.checkCancelled();
     const FrameRecord& rec = session.frame(i);
@@ -218,7 +219,13 @@ ReconstructionResult reconstructSession(
         r.pose = first;
       }
     } else if (readable) {
-      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index);
+      // The prior's information is the hardware's own error model for the
+      // motion since the last frame given to the loop.
+      std::optional<PoseSigma> motion_sigma;
+      if (prev_hw_t)
+        if (auto m = hardware.motionBetween(*prev_hw_t, rec.t)) motion_sigma = m->sigma;
+      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index, motion_sigma);
+      prev_hw_t = rec.t;
     }
     out.tracking.push_back(r.record);
     out.poses[rec.index] = r.pose;

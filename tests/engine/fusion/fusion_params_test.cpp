@@ -30,6 +30,7 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.pose.icp_weight = 0.6;
   p.pose.prior_in_icp = false;
   p.pose.prior_sigma_translation_m = 0.01;
+  p.pose.prior_sigma_scale = 1.5;
   p.icp.huber_delta_m = 0.004;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
@@ -53,6 +54,12 @@ TEST(FusionParams, BadFieldsNameTheField) {
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"prior_sigma_rotation_deg", 0}}}}, "m"),
                InputError);
   EXPECT_THROW(FusionParams::fromJson({{"icp", {{"huber_delta_m", -1}}}}, "m"), InputError);
+  try {
+    FusionParams::fromJson({{"pose", {{"prior_sigma_scale", -1}}}}, "m");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pose.prior_sigma_scale"), std::string::npos);
+  }
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"icp_weight", 0}, {"hardware_weight", 0}}}}, "m"),
                InputError);
 }

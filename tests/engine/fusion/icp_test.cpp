@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "engine/fusion/depth_pyramid.h"
 #include "synthetic_scene.h"
 
@@ -71,6 +74,45 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Motion{Eigen::Vector3d::UnitY(), 2.0, {0.01, 0.0, 0.0}},
                       Motion{Eigen::Vector3d(1, 1, 0), 3.0, {-0.005, 0.008, 0.012}},
                       Motion{Eigen::Vector3d(0.2, -1, 0.4), 1.0, {0.02, -0.01, 0.0}}));
+
+// MAP ICP weighs each world axis of the prior by its own sigma. The prior is
+// 5 mm off the truth along world x and along z; with a 1 um sigma on z and
+// 1 m on x (one solve), z stays at the prior's and x is set by the data;
+// with 1 m on both, the data set both (the truth).
+TEST(Icp, PriorWeighsEachAxisByItsOwnSigma) {
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  const Pose truth = test::orbitPose(0.3);
+  FusionParams params;
+  for (int& it : params.icp.iterations)
+    it = 10;
+  DepthPyramid frame;
+  buildPyramid(scene.render(K, truth), params, frame);
+  PointMap MV, MN;
+  worldMaps(frame, truth, MV, MN);
+  const ModelView model{&MV, &MN, PinholeF::from(K), truth};
+
+  IcpPrior prior;
+  prior.pose = truth;
+  prior.pose.translation() += Eigen::Vector3d(0.005, 0.0, 0.005);
+  prior.sigma_rotation_rad = Eigen::Vector3d::Constant(1.0);
+  prior.sigma_translation_m = Eigen::Vector3d(1.0, 1.0, 1e-6);
+  const IcpResult tight = alignFrameToModel(frame, model, prior.pose, params.icp, &prior);
+  ASSERT_TRUE(tight.solved);
+  const Eigen::Vector3d t_tight = tight.pose.translation() - truth.translation();
+  EXPECT_NEAR(t_tight.z(), 0.005, 0.0005) << "a 1 um sigma on z must hold the prior's height";
+  // x is the data's: held at the wrong height, the surface is best met a few
+  // millimetres along x from the prior's 5 mm (the prior would keep it there).
+  EXPECT_GT(std::fabs(t_tight.x() - 0.005), 0.003) << "a 1 m sigma on x must leave x to the data";
+
+  prior.sigma_translation_m.z() = 1.0;
+  const IcpResult loose = alignFrameToModel(frame, model, prior.pose, params.icp, &prior);
+  ASSERT_TRUE(loose.solved);
+  EXPECT_LT(translationDistanceBetween(loose.pose, truth), 0.0005);
+  std::printf("tight z: offset (%.2f, %.2f, %.2f) mm; loose: %.3f mm\n", t_tight.x() * 1000,
+              t_tight.y() * 1000, t_tight.z() * 1000,
+              translationDistanceBetween(loose.pose, truth) * 1000);
+}
 
 TEST(Icp, FailsCleanlyWithoutCorrespondences) {
   const test::Scene scene = test::tabletop();

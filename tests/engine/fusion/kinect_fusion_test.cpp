@@ -153,13 +153,15 @@ struct BiasedOrbit {
     return hw;
   }
   // Largest camera position error over the run, metres.
-  double run(const FusionParams& p, int frames, int* lost) const {
+  double run(const FusionParams& p, int frames, int* lost,
+             const std::optional<PoseSigma>& motion_sigma = std::nullopt) const {
     KinectFusion kf(p, K);
     kf.setInitialPose(truth(0));
     double worst = 0;
     *lost = 0;
     for (int i = 0; i < frames; ++i) {
-      const FrameResult r = kf.processFrame(scene.render(K, truth(i)), hardware(i), i);
+      const FrameResult r = kf.processFrame(scene.render(K, truth(i)), hardware(i), i,
+                                            i > 0 ? motion_sigma : std::nullopt);
       *lost += r.record.state == TrackingState::Lost;
       worst = std::max(worst, translationDistanceBetween(r.pose, truth(i)));
     }
@@ -184,6 +186,33 @@ TEST(KinectFusion, DefaultTracksANearRoundHeadDespiteABiasedHardwarePose) {
   EXPECT_GT(paper_err, 0.004) << "the old default met the bound: the guard would not catch it";
   std::printf("largest position error: ours %.2f mm, the paper's blend %.2f mm\n", ours_err * 1000,
               paper_err * 1000);
+}
+
+// The hardware's own motion sigmas (as reconstruct passes them from
+// HardwarePoseEstimator::motionBetween) set the prior's weight: a model that
+// claims this orbit's faulty hardware is exact (1 um, 0.06 millidegree a
+// frame) makes ICP follow its settling 2 degree tilt and its 1 % slip (about
+// 7.6 mm off after 20 frames), while
+// prior_sigma_scale 0 keeps the fixed sigmas whatever the hardware says
+// (within 4 mm, as the default test).
+TEST(KinectFusion, HardwareMotionSigmasSetThePriorsWeight) {
+  const BiasedOrbit orbit;
+  FusionParams p = testParams();
+  p.volume.origin_m = volumeOriginForCentre(p.volume, {0, 0, 0.12});
+  PoseSigma exact;
+  exact.rotation_rad = Eigen::Vector3d::Constant(1e-6);
+  exact.translation_m = Eigen::Vector3d::Constant(1e-6);
+  int lost = 0;
+  const double exact_err = orbit.run(p, 20, &lost, exact);
+  EXPECT_GT(exact_err, 0.006) << "the sigmas did not reach the prior";
+
+  FusionParams fixed = p;
+  fixed.pose.prior_sigma_scale = 0;
+  const double fixed_err = orbit.run(fixed, 20, &lost, exact);
+  EXPECT_EQ(lost, 0);
+  EXPECT_LT(fixed_err, 0.004);
+  std::printf("largest position error: sigmas claimed exact %.2f mm, fixed sigmas %.2f mm\n",
+              exact_err * 1000, fixed_err * 1000);
 }
 
 }  // namespace
