@@ -419,7 +419,7 @@
     </message>
     <message>
         <source>RMS point-to-plane: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS point-plan : %1</translation>
     </message>
 </context>
 <context>
@@ -631,7 +631,7 @@
     </message>
     <message>
         <source>&lt; %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt; %1 %</translation>
     </message>
 </context>
 <context>

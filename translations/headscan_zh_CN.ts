@@ -415,7 +415,7 @@
     </message>
     <message>
         <source>RMS point-to-plane: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>点到平面均方根：%1</translation>
     </message>
 </context>
 <context>
@@ -625,7 +625,7 @@
     </message>
     <message>
         <source>&lt; %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt; %1%</translation>
     </message>
 </context>
 <context>
