@@ -13,7 +13,11 @@ void StudioCommand::retranslateStack(const QUndoStack* stack) {
 
 AddLayerCommand::AddLayerCommand(Document* doc, Layer layer, QUndoCommand* parent)
     : StudioCommand(parent), doc_(doc), layer_(std::move(layer)) {
-  setTextFunction([this] { return QObject::tr("Add layer \"%1\"").arg(layer_.name); });
+  // The layer's present name: the bust's default name follows the language.
+  setTextFunction([this] {
+    const Layer* l = layer_.id ? doc_->find(layer_.id) : nullptr;
+    return QObject::tr("Add layer \"%1\"").arg(l ? l->name : layer_.name);
+  });
 }
 
 void AddLayerCommand::redo() {
