@@ -754,8 +754,10 @@ int main(int argc, char** argv) {
     if (ours_default) {
       std::printf("- speed, median ms/frame (wall clock, this machine now, load above): %s\n",
                   target(ours_default->ms, 33, 1).c_str());
-      std::printf("- speed, CPU ms/frame / 2 cores (the idle 2-core bound): %s\n",
-                  target(ours_default->cpu / 2, 33, 1).c_str());
+      std::printf(
+          "- speed, CPU ms/frame / 2 (the least wall clock two idle cores could give; the "
+          "idle rerun decides): %s\n",
+          target(ours_default->cpu / 2, 33, 1).c_str());
       std::printf("- volume memory MB: %s\n", target(ours_default->volume_mb, 150, 1).c_str());
       if (fastest_peer) {
         const double x_wall = fastest_peer->ms / ours_default->ms;
