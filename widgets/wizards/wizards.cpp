@@ -28,16 +28,18 @@ namespace {
 /// same event, in no set order) when `watched` changes language, font or style.
 class RelayoutOnChange : public QObject {
  public:
-  RelayoutOnChange(QObject* watched, std::function<void()> redo)
-      : QObject(watched), redo_(std::move(redo)) {
+  RelayoutOnChange(QObject* watched, std::function<void()> redo, bool language_only = false)
+      : QObject(watched), redo_(std::move(redo)), language_only_(language_only) {
     watched->installEventFilter(this);
   }
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override {
     const auto t = event->type();
-    if ((t == QEvent::LanguageChange || t == QEvent::FontChange || t == QEvent::StyleChange) &&
-        !pending_) {
+    const bool relevant =
+        t == QEvent::LanguageChange ||
+        (!language_only_ && (t == QEvent::FontChange || t == QEvent::StyleChange));
+    if (relevant && !pending_) {
       pending_ = true;
       QTimer::singleShot(0, this, [this] {
         pending_ = false;
@@ -49,6 +51,7 @@ class RelayoutOnChange : public QObject {
 
  private:
   std::function<void()> redo_;
+  bool language_only_ = false;
   bool pending_ = false;
 };
 
@@ -121,7 +124,8 @@ void translateWizardButtons(QWizard* wizard) {
   // Fusion sizes a group box title with the normal font but draws it bold,
   // which clips its last letter; a bold font on the box itself (children
   // keep theirs: style sheet fonts do not propagate) makes the two agree.
-  wizard->setStyleSheet(QStringLiteral("QGroupBox { font-weight: bold; }"));
+  const QString sheet = QStringLiteral("QGroupBox { font-weight: bold; }");
+  if (wizard->styleSheet() != sheet) wizard->setStyleSheet(sheet);
   wizard->setOption(QWizard::NoBackButtonOnStartPage, true);
   // QWizard gives its buttons a common width from the English texts; longer
   // translations ("< Précédent") touched the frame. Each button is made at
@@ -138,9 +142,14 @@ void translateWizardButtons(QWizard* wizard) {
   }
   if (!wizard->findChild<QObject*>(QLatin1String(kButtonsFilter), Qt::FindDirectChildrenOnly)) {
     QPointer<QWizard> guard(wizard);
-    auto* filter = new RelayoutOnChange(wizard, [guard] {
-      if (guard) translateWizardButtons(guard);
-    });
+    // Language changes only: translateWizardButtons() itself sets the style
+    // sheet, whose style change must not start it again.
+    auto* filter = new RelayoutOnChange(
+        wizard,
+        [guard] {
+          if (guard) translateWizardButtons(guard);
+        },
+        true);
     filter->setObjectName(QLatin1String(kButtonsFilter));
   }
 }
