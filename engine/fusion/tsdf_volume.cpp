@@ -124,6 +124,7 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
     const float g = theta / std::max(1e-3f, 1.5707963f - theta);
     g2[i] = g * g;
   }
+  constexpr float kCos75 = 0.258819f;
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       const float* drow = depth.row(v);
@@ -159,8 +160,18 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
         float zu, zv;
         if (!slope(u - r >= 0, u - r >= 0 ? drow[u - r] : 0.0f, u + r < W,
                    u + r < W ? drow[u + r] : 0.0f, zu) ||
-            !slope(has_up, up[u], has_dn, dn[u], zv))
+            !slope(has_up, up[u], has_dn, dn[u], zv)) {
+          // No neighbour on its surface in one direction: a lone return,
+          // mostly where grazing incidence dropped the pixels round it (the
+          // crown seen from the side). Fused as a 75-degree measurement
+          // rather than dropped: dropping them opened the crown (igea,
+          // truth to reconstruction 10.8 -> 17.0 mm).
+          wrow[u] = static_cast<std::uint16_t>(std::clamp(
+              static_cast<int>(std::lrintf(incidenceWeight(d, 1.3089969f) * kWeightUnit)), 1,
+              kWeightUnit));
+          crow[u] = kCos75;
           continue;
+        }
         // For a pinhole camera the normal of z(u, v) is, up to scale,
         // n = (-fx z_u, -fy z_v, fx z_u rx + fy z_v ry + z) with the ray
         // r = (rx, ry, 1), and n . r = z: cos(theta) = z / (|n| |r|).
