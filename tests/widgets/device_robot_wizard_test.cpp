@@ -257,6 +257,11 @@ class DeviceRobotWizardTest : public QObject {
     QVERIFY2(run->time() > period && run->time() < period * 1.03,
              qPrintable(QString::number(run->time())));
     QVERIFY(run->closureLabel()->text().contains(QStringLiteral("360")));
+    qInfo(
+        "robot loop: closed at %.2f deg after %.1f s (planned %.1f s); odometry %.1f cm from its "
+        "start; against truth: odometry %.1f cm, hardware pose %.1f cm",
+        run->turnedDegrees(), run->time(), period, run->gap() * 100, run->odometryError() * 100,
+        run->hardwareError() * 100);
     QVERIFY(run->startButton()->isEnabled());
     QVERIFY(!run->stopButton()->isEnabled());
     QVERIFY(!run->emergencyButton()->isEnabled());
@@ -309,12 +314,28 @@ class DeviceRobotWizardTest : public QObject {
   }
 
   void screenshotsInFrenchAndChinese() {
-    test::saveWizardInLanguages(
-        [&] {
-          return createWizard(QStringLiteral("device-check"), {&doc_, settings_.get(), &log_},
-                              nullptr);
-        },
-        QStringLiteral("device-check"), 2);
+    // The device check's two pages, the tests finished (not still running).
+    struct English {
+      ~English() { installLanguage(QStringLiteral("en")); }
+    } english;
+    for (const QString& code : {QStringLiteral("fr"), QStringLiteral("zh_CN")}) {
+      QVERIFY(installLanguage(code));
+      std::unique_ptr<QWizard> base(
+          createWizard(QStringLiteral("device-check"), {&doc_, settings_.get(), &log_}, nullptr));
+      auto* w = qobject_cast<DeviceCheckWizard*>(base.get());
+      w->show();
+      QVERIFY(QTest::qWaitForWindowExposed(w));
+      QVERIFY(test::waitIdle(w->listPage()->tasks()));
+      QTableWidget* t = w->listPage()->table();
+      for (int r = 3; r < t->rowCount(); ++r)
+        t->item(r, 0)->setCheckState(Qt::Unchecked);
+      test::saveScreenshot(w, QStringLiteral("device-check-1"));
+      w->next();
+      QVERIFY(test::waitIdle(w->testPage()->tasks(), 300000));
+      QVERIFY(w->testPage()->passed(0));
+      test::saveScreenshot(w, QStringLiteral("device-check-2"));
+      w->reject();
+    }
     test::saveWizardInLanguages(
         [&] {
           return createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_},

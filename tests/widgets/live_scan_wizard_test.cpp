@@ -7,6 +7,7 @@
 
 #include <QAbstractButton>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -91,6 +92,15 @@ class LiveScanWizardTest : public QObject {
              qPrintable(QString::number(apart_from_truth)));
     const double ate = std::sqrt(sq / double(log.size()));
     QVERIFY2(ate < 0.02, qPrintable(QString::number(ate)));
+    // The figures docs/studio.md quotes: the error against truth, and what
+    // rebuilding the estimator on a whole loop's samples costs a frame.
+    QElapsedTimer clock;
+    clock.start();
+    const fusion::HardwarePoseEstimator whole(simulation.manifest(), imu, odo, causal);
+    qInfo(
+        "live scan: %d frames, camera position error against truth %.1f mm RMS (no alignment); "
+        "estimator on %zu IMU + %zu odometry samples built in %lld ms",
+        int(log.size()), ate * 1000, imu.size(), odo.size(), (long long)clock.elapsed());
   }
 
  private slots:
@@ -109,7 +119,8 @@ class LiveScanWizardTest : public QObject {
     auto* run = w->runPage();
     QVERIFY(!run->isComplete());
     QVERIFY(run->start());
-    QTRY_VERIFY_WITH_TIMEOUT(run->framesShown() > 0, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(run->framesShown() > 0 || !run->tasks()->busy(), 120000);
+    QVERIFY2(run->framesShown() > 0, qPrintable(log_.lines().join(QLatin1Char('\n'))));
     // One progress figure (the loop covered) and one Cancel (the wizard's).
     QVERIFY(!run->statusLabel()->text().contains(QLatin1Char('%')));
     for (QAbstractButton* b : run->findChildren<QAbstractButton*>())
@@ -169,6 +180,30 @@ class LiveScanWizardTest : public QObject {
              qPrintable(w->setupPage()->voxelSpin()->text()));
     holder.reset();
     installLanguage(QStringLiteral("en"));
+  }
+
+  void runningPagesInFrench() {
+    QVERIFY(installLanguage(QStringLiteral("fr")));
+    struct English {
+      ~English() { installLanguage(QStringLiteral("en")); }
+    } english;
+    std::unique_ptr<QWizard> holder;
+    LiveScanWizard* w = open(holder, 12);
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    w->next();
+    auto* run = w->runPage();
+    QVERIFY(run->start());
+    QTRY_VERIFY_WITH_TIMEOUT(run->framesShown() > 0 || !run->tasks()->busy(), 120000);
+    QVERIFY2(run->framesShown() > 0, qPrintable(log_.lines().join(QLatin1Char('\n'))));
+    test::saveScreenshot(w, QStringLiteral("live-scan-2-running"));
+    QVERIFY(test::waitIdle(run->tasks(), 300000));
+    QVERIFY(run->isComplete());
+    // The simulator-truth figure in the language's own decimals.
+    QVERIFY2(run->truthLabel()->text().contains(QLatin1Char(',')),
+             qPrintable(run->truthLabel()->text()));
+    QVERIFY(run->stopButton()->width() >= run->stopButton()->sizeHint().width());
+    test::saveScreenshot(w, QStringLiteral("live-scan-3-done"));
+    w->reject();
   }
 
   void screenshotsInFrenchAndChinese() {

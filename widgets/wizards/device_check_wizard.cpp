@@ -4,6 +4,7 @@
 
 #include "widgets/log_widget.h"
 #include "widgets/studio_settings.h"
+#include "widgets/task_runner.h"
 #include "widgets/translations.h"
 #include "widgets/wizards/device_list_page.h"
 #include "widgets/wizards/device_test_page.h"
@@ -46,6 +47,12 @@ void DeviceCheckWizard::accept() {
     }
   }
   QWizard::accept();
+}
+
+void DeviceCheckWizard::reject() {
+  list_->tasks()->cancel();
+  test_->tasks()->cancel();
+  QWizard::reject();
 }
 
 }  // namespace headscan::studio

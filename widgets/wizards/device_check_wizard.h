@@ -39,6 +39,8 @@ class DeviceCheckWizard : public QWizard {
   DeviceListPage* listPage() const { return list_; }
   DeviceTestPage* testPage() const { return test_; }
   void accept() override;
+  /// Cancels a running scan or test and closes.
+  void reject() override;
 
  private:
   StudioContext context_;

@@ -7,6 +7,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "devices/arduino/serial_robot.h"
@@ -85,7 +86,10 @@ DeviceListPage::DeviceListPage(DeviceCheckWizard* wizard) : QWizardPage(wizard),
   auto* again = new QPushButton(tr("Scan again"), this);
   row->addWidget(again);
   layout->addLayout(row);
-  layout->addWidget(new TaskStatus(tasks_, this));
+  // The progress without its own Cancel: the wizard's Cancel (or Stop) ends the task.
+  auto* progress = new TaskStatus(tasks_, this);
+  progress->cancelButton()->hide();
+  layout->addWidget(progress);
   connect(again, &QPushButton::clicked, this, &DeviceListPage::rescan);
   connect(add, &QPushButton::clicked, this, [this] { addSerialPort(port_->text().trimmed()); });
   connect(port_, &QLineEdit::returnPressed, this,

@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QLocale>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <chrono>
@@ -110,7 +111,10 @@ DeviceTestPage::DeviceTestPage(DeviceCheckWizard* wizard) : QWizardPage(wizard),
   table_->setWordWrap(true);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   layout->addWidget(table_, 1);
-  layout->addWidget(new TaskStatus(tasks_, this));
+  // The progress without its own Cancel: the wizard's Cancel (or Stop) ends the task.
+  auto* progress = new TaskStatus(tasks_, this);
+  progress->cancelButton()->hide();
+  layout->addWidget(progress);
   connect(tasks_, &TaskRunner::finished, this, &QWizardPage::completeChanged);
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
     wizard_->context().log->error(tr("Device test failed: %1").arg(m));
@@ -127,6 +131,7 @@ void DeviceTestPage::initializePage() {
     table_->setItem(i, 1, new QTableWidgetItem(tr("testing…")));
     table_->setItem(i, 2, new QTableWidgetItem());
   }
+  table_->resizeColumnsToContents();
   // Numbers in the wizard's language; the worker has no widget to ask.
   const QLocale l = locale();
   tasks_->run<std::vector<TestResult>>(

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -155,7 +156,10 @@ RobotLoopRunPage::RobotLoopRunPage(RobotLoopWizard* wizard) : QWizardPage(wizard
   truth_->setWordWrap(true);
   truth_->setStyleSheet(QStringLiteral("QLabel { color: #5d6d7e; }"));
   side->addWidget(truth_);
-  side->addWidget(new TaskStatus(tasks_, this));
+  // The progress without its own Cancel: the wizard's Cancel (or Stop) ends the task.
+  auto* progress = new TaskStatus(tasks_, this);
+  progress->cancelButton()->hide();
+  side->addWidget(progress);
   side->addStretch(1);
   // The side column holds wrapped text: wide enough for a line of a few
   // words in any language, the rest to the plot.

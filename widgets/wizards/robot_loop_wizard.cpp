@@ -35,4 +35,9 @@ RobotLoopWizard::RobotLoopWizard(const StudioContext& context, QWidget* parent)
 
 RobotLoopWizard::~RobotLoopWizard() = default;
 
+void RobotLoopWizard::reject() {
+  run_->cleanupPage();
+  QWizard::reject();
+}
+
 }  // namespace headscan::studio

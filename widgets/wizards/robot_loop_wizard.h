@@ -42,6 +42,8 @@ class RobotLoopWizard : public QWizard {
   RobotLoopSettings& settings() { return settings_; }
   RobotLoopSetupPage* setupPage() const { return setup_; }
   RobotLoopRunPage* runPage() const { return run_; }
+  /// Stops the robot (the motors, a start in progress) and closes.
+  void reject() override;
 
  private:
   StudioContext context_;
