@@ -50,8 +50,7 @@ class RunVerb : public Verb {
     command.add_option("--frames", frames_, "Fuse only the first N frames (default: all)");
     command.add_option("--voxel", voxel_, "Reconstruction voxel, metres (default 0.002)");
     command.add_option("--size", size_,
-                       "Side of the reconstruction volume, metres (default: table 0.768, seated "
-                       "0.512)");
+                       "Side of the reconstruction volume, metres (default 0.512)");
     command.add_option("--resolution", resolution_,
                        "Samples along the bust's longest side for the repair (default 256)");
   }
@@ -73,9 +72,10 @@ class RunVerb : public Verb {
     fusion::ReconstructionOptions ro;
     ro.max_frames = frames_;
     ro.voxel_size_m = voxel_ > 0 ? voxel_ : 0.002;
-    // Algorithm 1 needs the table in the volume: the default 0.512 m cube,
-    // centred on the head, stops about 7 cm above the table under a bust.
-    ro.size_m = size_ > 0 ? size_ : (smode == SelectionMode::Table ? 0.768 : 0.512);
+    // The default 0.512 m volume: Algorithm 1 finds the table in the
+    // session's own depth frames beside the mesh (sessionFramePoints), and
+    // placeVolume lowers the volume onto the table of a table scan.
+    ro.size_m = size_ > 0 ? size_ : 0.512;
     const auto rec = fusion::reconstructSession(session, ro, Progress(&console, 0.0, 0.6));
     const auto recFile = std::filesystem::path(out_) / "reconstruction.ply";
     writeMesh(recFile, rec.mesh);
@@ -84,7 +84,10 @@ class RunVerb : public Verb {
     for (const auto& [i, p] : rec.poses)
       poses.push_back(p);
     SelectionParams sp;
-    const Selection sel = selectOnMesh(rec.mesh, poses, smode, sp, Progress(&console, 0.6, 0.65));
+    std::vector<Vec3f> frame_points;
+    if (smode == SelectionMode::Table) frame_points = sessionFramePoints(session, rec.poses);
+    const Selection sel =
+        selectOnMesh(rec.mesh, poses, smode, sp, Progress(&console, 0.6, 0.65), frame_points);
     CropReport crop;
     TriangleMesh bust = cropMesh(rec.mesh, sel, sp, true, &crop);
     writeMesh(std::filesystem::path(out_) / "bust.ply", bust);

@@ -19,7 +19,7 @@ namespace headscan::cli {
 
 namespace {
 
-std::vector<Pose> sessionPoses(const Session& s, const std::string& which) {
+const std::map<int, Pose>& sessionPoseMap(const Session& s, const std::string& which) {
   const std::map<int, Pose>* m = nullptr;
   if (which == "estimated" || (which == "auto" && !s.estimatedPoses().empty()))
     m = &s.estimatedPoses();
@@ -32,8 +32,12 @@ std::vector<Pose> sessionPoses(const Session& s, const std::string& which) {
     throw InputError(s.directory(),
                      "no " + std::string(which == "auto" ? "estimated or ground-truth" : which) +
                          " camera poses (run `headscan reconstruct` first)");
+  return *m;
+}
+
+std::vector<Pose> sessionPoses(const Session& s, const std::string& which) {
   std::vector<Pose> out;
-  for (const auto& [i, p] : *m)
+  for (const auto& [i, p] : sessionPoseMap(s, which))
     out.push_back(p);
   return out;
 }
@@ -60,6 +64,11 @@ class SelectVerb : public Verb {
     command.add_option("--params", params_,
                        "JSON file of SelectionParams fields (see docs/print.md)");
     command.add_option("--poses", poses_, "auto, estimated or ground-truth")->default_val("auto");
+    command
+        .add_option("--frame-points", framePoints_,
+                    "Table: depth frames of the session, spread over the loop, whose points "
+                    "join the mesh's for the table search (0: the mesh alone)")
+        ->default_val(8);
     command.add_flag("--reuse", reuse_,
                      "Re-apply the selection stored in the session (after an edit)");
     command.add_flag("--undo", undo_, "Go back to the previous selection stored in the session");
@@ -113,7 +122,12 @@ class SelectVerb : public Verb {
         base = {{"history", previous.value("history", nlohmann::json::array())}};
       }
     } else {
-      sel = selectOnMesh(mesh, sessionPoses(session, poses_), mode, params, Progress(&console));
+      if (framePoints_ < 0) throw InputError(std::string("--frame-points"), "must not be negative");
+      std::vector<Vec3f> frame_points;
+      if (mode == SelectionMode::Table && framePoints_ > 0)
+        frame_points = sessionFramePoints(session, sessionPoseMap(session, poses_), framePoints_);
+      sel = selectOnMesh(mesh, sessionPoses(session, poses_), mode, params, Progress(&console),
+                         frame_points);
     }
     CropReport rep;
     const TriangleMesh out = cropMesh(mesh, sel, params, !world_, &rep);
@@ -150,6 +164,7 @@ class SelectVerb : public Verb {
 
  private:
   std::string mesh_, session_, mode_, out_, params_, poses_;
+  int framePoints_ = 8;
   double offset_ = -1;
   bool reuse_ = false, undo_ = false, world_ = false;
 };

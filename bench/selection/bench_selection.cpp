@@ -11,10 +11,18 @@
 //   bench_selection [--frames 300] [--voxel 0.002] [--size M] [--tolerance-mm 5]
 //                   [--scenes table,seated] [--subjects bust,max-planck,...]
 //                   [--pose-weights W] [--work DIR] [--reuse yes] [--align no]
-//                   [--offset-head M]
+//                   [--offset-head M] [--poses track|gt] [--dump yes]
 //
 // --reuse yes keeps the sessions and reconstructions already in DIR and
-// redoes only the selection and the score.
+// redoes only the selection and the score. --poses gt fuses every frame at
+// its ground-truth pose (in the engine, not the CLI) instead of tracking:
+// what is left wrong then is the selection's or the TSDF's, not tracking's.
+// Seated sessions hold groundtruth/person.ply (the torso under the bust);
+// the score counts selected area on it as the person's ("person" column),
+// not as other, and aligns onto subject and person together
+// (selection_score.h). --dump yes writes the failed samples (visible ones
+// not kept, selected ones that are other) as x y z lines, missed.xyz and
+// other.xyz, into each case's folder.
 //
 // The cut: table, the subject's lowest point (the table top) + 15 mm
 // clearance + the tolerance; seated, its highest point (the crown) - 0.30 m
@@ -31,8 +39,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/fusion/reconstruction.h"
 #include "engine/io/mesh_io.h"
 #include "engine/selection/selection_score.h"
+#include "engine/session/session.h"
 
 using namespace headscan;
 namespace fs = std::filesystem;
@@ -80,6 +90,7 @@ int main(int argc, char** argv) {
   int frames = 300;
   bool reuse = false, align = true;
   double voxel = 0.002, size = 0, tolMm = 5, offset = 0.30;
+  bool gtPoses = false, dump = false;
   std::string scenes = "table,seated",
               subjects = "bust,max-planck,igea,nefertiti,demosthenes,mannequin", weights;
   fs::path work = fs::path(argv[0]).parent_path() / "bench_selection_work";
@@ -107,6 +118,10 @@ int main(int argc, char** argv) {
       align = v == "1" || v == "yes";
     else if (a == "--reuse")
       reuse = v == "1" || v == "yes";
+    else if (a == "--dump")
+      dump = v == "1" || v == "yes";
+    else if (a == "--poses" && (v == "gt" || v == "track"))
+      gtPoses = v == "gt";
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -120,20 +135,26 @@ int main(int argc, char** argv) {
     if (s == "max-planck") return (heads / "max-planck.obj").string();
     return (heads / (s + ".ply")).string();
   };
-  std::printf("frames %d, voxel %.1f mm, tolerance %.1f mm%s%s\n", frames, voxel * 1000, tolMm,
-              weights.empty() ? "" : ", pose weights ", weights.c_str());
+  std::printf("frames %d, voxel %.1f mm, tolerance %.1f mm%s%s%s\n", frames, voxel * 1000, tolMm,
+              weights.empty() ? "" : ", pose weights ", weights.c_str(),
+              gtPoses ? ", ground-truth poses" : "");
   std::printf(
       "| scene | subject | ATE mm | recon. mean mm | visible covered by recon. | visible kept | "
-      "other | align shift mm / deg | wall s |\n|---|---|---|---|---|---|---|---|---|\n");
+      "other | person | align shift mm / deg | wall s |\n|---|---|---|---|---|---|---|---|---|---|"
+      "\n");
   int failures = 0;
   for (const std::string& scene : split(scenes))
     for (const std::string& subject : split(subjects)) {
       const auto t0 = std::chrono::steady_clock::now();
+      // One session per scene and subject; the ground-truth-pose run writes
+      // its own reconstruction and selection beside the tracked one's.
       const fs::path dir = work / (scene + "-" + subject + "-" + std::to_string(frames));
-      const fs::path session = dir / "session", rec = dir / "reconstruction.ply",
-                     sel = dir / "selected.ply";
+      const std::string tag = gtPoses ? "-gt" : "";
+      const fs::path session = dir / "session", rec = dir / ("reconstruction" + tag + ".ply"),
+                     sel = dir / ("selected" + tag + ".ply");
       const bool again = reuse && fs::exists(rec);
-      if (!again) {
+      const bool haveSession = (reuse || gtPoses) && fs::exists(session / "groundtruth");
+      if (!again && !haveSession) {
         fs::remove_all(dir);
         fs::create_directories(dir);
       }
@@ -141,39 +162,73 @@ int main(int argc, char** argv) {
                         " --out " + q(session);
       if (!file(subject).empty())
         sim += " --subject " + q(file(subject)) + " --subject-height 0.23";
+      // mannequin.ply is +Z up: read as +Y up it lay on its back, the open
+      // neck towards the camera and both sides of its shell fused (55d2954).
+      if (subject == "mannequin") sim += " --subject-up z";
       std::string recArgs =
           "reconstruct " + q(session) + " --voxel " + std::to_string(voxel) + " --out " + q(rec);
       if (size > 0) recArgs += " --size " + std::to_string(size);
       if (!weights.empty()) recArgs += " --pose-weights " + weights;
-      if ((!again &&
-           (!cli(sim, dir / "simulate.json") || !cli(recArgs, dir / "reconstruct.json"))) ||
+      const auto reconstruct = [&]() {
+        if (!gtPoses) return cli(recArgs, dir / "reconstruct.json");
+        // In the engine: the CLI has no ground-truth-pose option.
+        try {
+          const Session s = Session::open(session);
+          fusion::ReconstructionOptions o;
+          o.ground_truth_poses = true;
+          o.voxel_size_m = voxel;
+          if (size > 0) o.size_m = size;
+          writeMesh(rec, fusion::reconstructSession(s, o).mesh);
+          std::ofstream(dir / "reconstruct-gt.json") << "{}";
+          return true;
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "%s: %s\n", session.c_str(), e.what());
+          return false;
+        }
+      };
+      if ((!again && ((!haveSession && !cli(sim, dir / "simulate.json")) || !reconstruct())) ||
           !cli("select " + q(rec) + " --session " + q(session) + " --mode " + scene +
                    " --world --offset-head " + std::to_string(offset) + " --out " + q(sel),
-               dir / "select.json")) {
+               dir / ("select" + tag + ".json"))) {
         std::printf("| %s | %s | failed (see %s) |\n", scene.c_str(), subject.c_str(), dir.c_str());
         ++failures;
         continue;
       }
-      const auto rj = readJson(dir / "reconstruct.json");
+      const auto rj = readJson(dir / ("reconstruct" + tag + ".json"));
       try {
         const TriangleMesh gt = readMesh(session / "groundtruth" / "subject.ply");
         const TriangleMesh vis = readMesh(session / "groundtruth" / "visible.ply");
         const TriangleMesh recMesh = readMesh(rec);
         const TriangleMesh selMesh = readMesh(sel);
+        const fs::path personFile = session / "groundtruth" / "person.ply";
+        TriangleMesh person;
+        if (fs::exists(personFile)) person = readMesh(personFile);
         const AxisBox b = gt.bounds();
         const double tol = tolMm / 1000;
         const double cut = scene == "table" ? b.min.z() + 0.015 + tol : b.max.z() - offset + tol;
         SelectionScoreParams sp;
         sp.tolerance_m = tol;
         sp.align = align;
+        sp.keep_failed_samples = dump;
         const SelectionScore s =
-            scoreSelection(selMesh, gt, vis, Eigen::Vector3d::UnitZ(), cut, sp, &recMesh);
+            scoreSelection(selMesh, gt, vis, Eigen::Vector3d::UnitZ(), cut, sp, &recMesh,
+                           Progress(), person.faces.empty() ? nullptr : &person);
+        if (dump) {
+          // x y z per line, the simulator's world, metres: where it fails.
+          for (const auto& [name, pts] :
+               {std::pair{"missed", &s.missed_samples}, std::pair{"other", &s.other_samples}}) {
+            std::ofstream out(dir / (std::string(name) + tag + ".xyz"));
+            for (const Vec3d& p : *pts)
+              out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+          }
+        }
         std::printf(
-            "| %s | %s | %.1f | %.1f | %.2f %% | %.2f %% | %.2f %% | %.1f / %.2f | %.0f |\n",
+            "| %s | %s | %.1f | %.1f | %.2f %% | %.2f %% | %.2f %% | %.2f %% | %.1f / %.2f | %.0f "
+            "|\n",
             scene.c_str(), subject.c_str(), rj.value("ate_rmse_m", 0.0) * 1000,
             rj.contains("accuracy_mm") ? rj["accuracy_mm"].value("mean", 0.0) : 0.0,
             100 * s.visible_reconstructed, 100 * s.visible_kept, 100 * s.other_fraction,
-            s.align_shift_m * 1000, s.align_angle_deg, seconds(t0));
+            100 * s.person_fraction, s.align_shift_m * 1000, s.align_angle_deg, seconds(t0));
       } catch (const std::exception& e) {
         std::printf("| %s | %s | error: %s |\n", scene.c_str(), subject.c_str(), e.what());
         ++failures;

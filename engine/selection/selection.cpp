@@ -483,15 +483,78 @@ std::vector<Vec3f> sampleByArea(const TriangleMesh& mesh, std::size_t count) {
 }
 
 Selection selectOnMesh(const TriangleMesh& mesh, const std::vector<Pose>& poses, SelectionMode mode,
-                       const SelectionParams& params, const Progress& progress) {
+                       const SelectionParams& params, const Progress& progress,
+                       const std::vector<Vec3f>& frame_points) {
   if (mesh.vertices.empty()) throw inputError("mesh", "the mesh has no vertices");
   if (mode == SelectionMode::Table) {
     // RANSAC counts points, so a mesh is sampled by area: vertex density
     // follows tessellation (a finely meshed bust base would outvote a coarsely
     // meshed table top), area follows what the camera saw.
-    return selectTable(sampleByArea(mesh, params.max_ransac_points), poses, params, progress);
+    std::vector<Vec3f> points = sampleByArea(mesh, params.max_ransac_points);
+    if (frame_points.empty()) return selectTable(points, poses, params, progress);
+    // The frames only when the mesh holds no table: their dense points on a
+    // bust's shoulders (0.2 m over the table, as wide as a support) would
+    // otherwise win as the top of a slab.
+    try {
+      return selectTable(points, poses, params, progress);
+    } catch (const InputError&) {
+      points.insert(points.end(), frame_points.begin(), frame_points.end());
+      return selectTable(points, poses, params, progress);
+    }
   }
   return selectSeated(mesh.vertices, poses, params, medianEdgeLength(mesh), progress);
+}
+
+constexpr double kFramePointRadiusFraction = 0.5;
+
+std::vector<Vec3f> sessionFramePoints(const Session& session, const std::map<int, Pose>& poses,
+                                      int frames, int stride_px, const Progress& progress) {
+  if (frames < 1) throw inputError("frames", "must be at least 1");
+  if (stride_px < 1) throw inputError("stride_px", "must be at least 1");
+  std::vector<int> posed;
+  for (int i = 0; i < session.frameCount(); ++i)
+    if (poses.count(session.frame(i).index)) posed.push_back(i);
+  std::vector<Vec3f> out;
+  if (posed.empty()) return out;
+  // Only the ring round the subject: the support touches the subject, and
+  // the floor and walls that a frame sees beyond a table would outnumber the
+  // table's own points (RANSAC then never proposes the table).
+  std::vector<Pose> loop;
+  for (const auto& [index, p] : poses)
+    loop.push_back(p);
+  const std::vector<Eigen::Vector3d> cams = cameraPositions(loop);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& c : cams)
+    centre += c;
+  centre /= static_cast<double>(cams.size());
+  const Eigen::Vector3d up = upFromPoses(loop);
+  double radius = 0;
+  for (const auto& c : cams)
+    radius += ((c - centre) - up.dot(c - centre) * up).norm();
+  radius = std::max(radius / static_cast<double>(cams.size()), 0.3);
+  const double max_r = kFramePointRadiusFraction * radius;
+  const CameraIntrinsics& in = session.manifest().intrinsics;
+  const int n = std::min<int>(frames, static_cast<int>(posed.size()));
+  for (int k = 0; k < n; ++k) {
+    progress.checkCancelled();
+    const int i = posed[static_cast<std::size_t>(k) * posed.size() / static_cast<std::size_t>(n)];
+    DepthImage d;
+    try {
+      d = session.loadDepth(i);
+    } catch (const InputError&) {
+      continue;  // a damaged frame costs its points, not the selection
+    }
+    const Pose& T = poses.at(session.frame(i).index);
+    for (int v = 0; v < d.height(); v += stride_px)
+      for (int u = 0; u < d.width(); u += stride_px)
+        if (d.at(u, v) > 0) {
+          const Eigen::Vector3d p = T * in.unproject(u, v, d.metres(u, v));
+          const Eigen::Vector3d r = p - centre;
+          if ((r - up.dot(r) * up).norm() <= max_r) out.push_back(p.cast<float>());
+        }
+    progress.report(static_cast<double>(k + 1) / n, "frame points");
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------- crop

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "engine/core/camera.h"
 #include "engine/core/mesh.h"
 #include "engine/core/progress.h"
+#include "engine/session/session.h"
 
 namespace headscan {
 
@@ -179,9 +181,27 @@ Selection selectSeated(const std::vector<Vec3f>& points, const std::vector<Pose>
 
 /// Runs the algorithm of `mode` on the mesh: Table on `max_ransac_points`
 /// points sampled uniformly by area, Seated on the vertices (the median edge
-/// length is the point spacing).
+/// length is the point spacing). `frame_points` (Table only, world frame,
+/// may be empty): points of the session's own depth frames
+/// (sessionFramePoints) that RANSAC sees beside the mesh's when the mesh
+/// alone holds no table (its InputError is caught once): the table round
+/// a 0.23 m head lies mostly outside a 0.512 m volume, and the part inside
+/// is seen at more than the Kinect's 75 degree incidence limit, so the
+/// reconstruction alone may hold no table to find.
 Selection selectOnMesh(const TriangleMesh& mesh, const std::vector<Pose>& poses, SelectionMode mode,
-                       const SelectionParams& params = {}, const Progress& progress = Progress());
+                       const SelectionParams& params = {}, const Progress& progress = Progress(),
+                       const std::vector<Vec3f>& frame_points = {});
+
+/// World points of `frames` depth frames of `session` spread evenly over
+/// those that have a pose in `poses` (by FrameRecord::index; the estimated
+/// poses of the reconstruction, so the points lie in the mesh's world),
+/// every `stride_px`-th pixel along both axes, only those within half the
+/// camera loop's radius of its axis (the ring round the subject, where its
+/// support is; not the floor and walls beyond). Unreadable frames are
+/// skipped. @throws InputError when `frames` or `stride_px` is below 1.
+std::vector<Vec3f> sessionFramePoints(const Session& session, const std::map<int, Pose>& poses,
+                                      int frames = 8, int stride_px = 4,
+                                      const Progress& progress = Progress());
 
 /// `count` points spread uniformly over the mesh's area (fixed seed).
 std::vector<Vec3f> sampleByArea(const TriangleMesh& mesh, std::size_t count);

@@ -7,7 +7,10 @@
 //    kept when the selected mesh has a point within `tolerance_m` of it;
 //  - other_fraction: the fraction of the selected mesh's area farther than
 //    `tolerance_m` from the subject (table, chair, walls, or reconstruction
-//    error that large).
+//    error that large) and, when the rest of the person is given (the
+//    seated scene's torso, groundtruth/person.ply), from the person too: a
+//    bust cut 0.30 m under the crown of a head-only subject holds the
+//    person's chest, which is the person, not "anything else".
 //
 // The selected mesh may first be aligned rigidly onto the subject (trimmed
 // point-to-plane ICP, engine/compare): the reconstruction's world frame
@@ -16,9 +19,13 @@
 // selected mesh, so it changes where it lies, never what was kept. The
 // reconstruction, when given, is moved the same way, and the share of the
 // visible area it covers says what a perfect selection could have kept.
+// The alignment's target is the subject and the rest of the person
+// together, so a kept chest is matched to the chest and does not pull the
+// head off (measured: 9-12 degrees on seated head-only scans otherwise).
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <vector>
 
 #include "engine/core/mesh.h"
 #include "engine/core/progress.h"
@@ -39,13 +46,19 @@ struct SelectionScoreParams {
   bool align = true;
   /// Pairs ICP keeps (closest first): the selection may hold other things.
   double align_trim_fraction = 0.8;
+  /// Keep the samples that failed (visible ones not kept, selected ones that
+  /// are other), after the alignment, for a look at where they are.
+  bool keep_failed_samples = false;
 };
 
 struct SelectionScore {
   double visible_kept = 0.0;           // fraction, see above
   double visible_reconstructed = 0.0;  // the same for the whole reconstruction (1 when not given)
   double other_fraction = 0.0;         // fraction of the selected area, see above
-  std::size_t visible_samples = 0;     // visible samples above the cut
+  /// Fraction of the selected area near the rest of the person (not the
+  /// subject): kept and not counted as other (0 without `person`).
+  double person_fraction = 0.0;
+  std::size_t visible_samples = 0;  // visible samples above the cut
   std::size_t selected_samples = 0;
   /// The alignment applied (identity when `align` is false): how far it moves
   /// the subject's centre (metres), its rotation (degrees) and the RMS point
@@ -53,6 +66,8 @@ struct SelectionScore {
   double align_shift_m = 0.0;
   double align_angle_deg = 0.0;
   double align_rms_m = 0.0;
+  /// With keep_failed_samples (world frame, the simulator's).
+  std::vector<Vec3d> missed_samples, other_samples;
 };
 
 /// Scores `selected` (world frame, the reconstruction's) against the
@@ -60,14 +75,17 @@ struct SelectionScore {
 /// simulator's). Only visible area whose height `up . p` is at least
 /// `cut_height_m` counts (the part above the selection's cut).
 /// `reconstruction` (optional, world frame) gives visible_reconstructed.
-/// @throws InputError (naming "selected", "subject", "visible" or
-/// "reconstruction") for empty or unusable meshes, a non-finite or zero `up`,
-/// a tolerance that is not positive, no visible area above the cut.
-/// @throws Cancelled.
+/// `person` (optional, world frame, the simulator's): the rest of the person
+/// the subject belongs to; see above.
+/// @throws InputError (naming "selected", "subject", "visible",
+/// "reconstruction" or "person") for empty or unusable meshes, a non-finite
+/// or zero `up`, a tolerance that is not positive, no visible area above the
+/// cut. @throws Cancelled.
 SelectionScore scoreSelection(const TriangleMesh& selected, const TriangleMesh& subject,
                               const TriangleMesh& visible, const Eigen::Vector3d& up,
                               double cut_height_m, const SelectionScoreParams& params = {},
                               const TriangleMesh* reconstruction = nullptr,
-                              const Progress& progress = Progress());
+                              const Progress& progress = Progress(),
+                              const TriangleMesh* person = nullptr);
 
 }  // namespace headscan
