@@ -174,9 +174,9 @@ class ReconstructVerb : public Verb {
         std::filesystem::is_regular_file(session.groundTruthVisibleMesh())) {
       const TriangleMesh subject = readMesh(session.groundTruthSubjectMesh());
       const TriangleMesh visible = readMesh(session.groundTruthVisibleMesh());
-      const fusion::SurfaceAccuracy acc =
-          fusion::surfaceAccuracy(r.mesh, subject, visible, fusion::volumeBox(r.params.volume),
-                                  0.02, fusion::trajectoryAlignment(r.poses, session));
+      const fusion::SurfaceAccuracy acc = fusion::surfaceAccuracy(
+          r.mesh, subject, visible, fusion::volumeBox(r.params.volume), 0.02,
+          fusion::trajectoryAlignment(r.poses, session), fusion::groundTruthSupportZ(session));
       result["accuracy_mm"] = {
           {"mean", acc.mean_m * 1000}, {"rms", acc.rms_m * 1000}, {"max", acc.max_m * 1000}};
     }

@@ -104,7 +104,8 @@ void evaluate(Row& row, const Session& s, const std::map<int, Pose>& poses,
       cached = s.directory();
     }
     row.acc = fusion::surfaceAccuracy(mesh, *subject, *visible, fusion::volumeBox(volume), 0.02,
-                                      fusion::trajectoryAlignment(poses, s));
+                                      fusion::trajectoryAlignment(poses, s),
+                                      fusion::groundTruthSupportZ(s));
     row.have_acc = true;
   } catch (const InputError& e) {
     row.note = e.what();

@@ -342,7 +342,8 @@ TriangleMesh transformed(const TriangleMesh& m, const Pose& T) {
 
 SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject_in,
                                 const TriangleMesh& visible_in, const AxisBox& region,
-                                double near_m, const Pose& T_truth_reconstruction) {
+                                double near_m, const Pose& T_truth_reconstruction,
+                                double support_z_m) {
   if (reconstruction.empty()) throw InputError(std::string("reconstruction"), "the mesh is empty");
   // Distances do not change under a rigid motion: move the ground truth into
   // the reconstruction's frame, where the volume's box is axis-aligned.
@@ -358,15 +359,25 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
   AxisBox inner = region;
   inner.min += Eigen::Vector3d::Constant(0.01);
   inner.max -= Eigen::Vector3d::Constant(0.01);
+  // The support's cut is a height in the ground truth's world: 5 mm above
+  // the table top clears its noise (about 1 mm at 1 m) and the
+  // alignment's tilt over the base (under 1 mm), and takes the same slice of
+  // the subject off both sides.
+  const double min_truth_z = support_z_m + 0.005;
+  const bool cut_support = std::isfinite(min_truth_z);
   const compare::TriangleIndex subject_index(S, "groundtruth/subject.ply");
   std::vector<char> keep(reconstruction.vertices.size(), 0);
-  for (std::size_t i = 0; i < keep.size(); ++i)
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    const Eigen::Vector3d v = reconstruction.vertices[i].cast<double>();
     keep[i] = inside(inner, reconstruction.vertices[i]) &&
-              subject_index.closest(reconstruction.vertices[i].cast<double>(), near_m).face >= 0;
+              (!cut_support || (T_truth_reconstruction * v).z() >= min_truth_z) &&
+              subject_index.closest(v, near_m).face >= 0;
+  }
   const TriangleMesh near = cutMesh(reconstruction, keep);
   std::vector<char> keep_v(V.vertices.size(), 0);
   for (std::size_t i = 0; i < keep_v.size(); ++i)
-    keep_v[i] = inside(inner, V.vertices[i]);
+    keep_v[i] =
+        inside(inner, V.vertices[i]) && (!cut_support || visible_in.vertices[i].z() >= min_truth_z);
   const TriangleMesh seen = cutMesh(V, keep_v);
   if (near.empty())
     throw InputError(std::string("reconstruction"), "nothing of it lies near the subject");
@@ -403,6 +414,15 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
       acc.worst_point_m = samples.points[i];
     }
   return acc;
+}
+
+double groundTruthSupportZ(const Session& session) {
+  const nlohmann::json& scene = session.manifest().scene;
+  if (scene.is_object() && scene.contains("support_z_m") && scene["support_z_m"].is_number()) {
+    const double z = scene["support_z_m"].get<double>();
+    if (std::isfinite(z)) return z;
+  }
+  return -std::numeric_limits<double>::infinity();
 }
 
 }  // namespace headscan::fusion

@@ -5,6 +5,7 @@
 // (trajectory error, surface accuracy with the comparison engine).
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -103,12 +104,24 @@ struct SurfaceAccuracy {
 /// reconstruction's frame) shrunk by 1 cm, so that neither the volume's
 /// border nor surface outside it counts. `T_truth_reconstruction` maps the
 /// reconstruction's frame into the ground truth's (see trajectoryAlignment);
-/// the ground-truth meshes are moved by its inverse. @throws InputError for
-/// empty meshes.
+/// the ground-truth meshes are moved by its inverse. When `support_z_m` is
+/// finite (the ground truth's table top, or the seated bust's base, in the
+/// ground truth's world), both sides also lose what lies below it + 5 mm:
+/// the issue measures the subject "after cutting the ground-truth head
+/// region", and the support within `near_m` of the subject's base is not the
+/// subject (a volume that holds the table would otherwise count its ring
+/// round the base as error). @throws InputError for empty meshes.
 SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject,
                                 const TriangleMesh& visible, const AxisBox& region,
                                 double near_m = 0.02,
-                                const Pose& T_truth_reconstruction = Pose::Identity());
+                                const Pose& T_truth_reconstruction = Pose::Identity(),
+                                double support_z_m = -std::numeric_limits<double>::infinity());
+
+/// The height of the ground truth's support (manifest scene.support_z_m,
+/// written by the simulator) for surfaceAccuracy's cut; minus infinity when
+/// the session has none (recorded and TUM sessions). Evaluation only: the
+/// reconstruction never reads it.
+double groundTruthSupportZ(const Session& session);
 
 /// The volume's box in world coordinates.
 AxisBox volumeBox(const VolumeParams& volume);

@@ -1,0 +1,97 @@
+// The accuracy metric's support cut: a table ring round the subject's base
+// is not the subject.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "engine/fusion/reconstruction.h"
+#include "engine/meshing/primitives.h"
+
+namespace headscan::fusion {
+namespace {
+
+// A square grid of `n` x `n` cells in the plane z, centred on the z axis.
+TriangleMesh tableTop(double half_width, int n, double z) {
+  TriangleMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      m.vertices.emplace_back(float(-half_width + 2 * half_width * i / n),
+                              float(-half_width + 2 * half_width * j / n), float(z));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.faces.push_back({a, b, d});
+      m.faces.push_back({a, d, c});
+    }
+  return m;
+}
+
+TriangleMesh joined(TriangleMesh a, const TriangleMesh& b) {
+  const int offset = static_cast<int>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& f : b.faces)
+    a.faces.push_back({f[0] + offset, f[1] + offset, f[2] + offset});
+  a.normals.clear();
+  return a;
+}
+
+struct Scene {
+  TriangleMesh subject;         // a ball resting on the table top z = 0.75
+  TriangleMesh reconstruction;  // the ball 0.5 mm too large, and the table round it
+  AxisBox region;
+};
+
+Scene ballOnTable() {
+  Scene s;
+  const double r = 0.08, table = 0.75;
+  const Vec3d centre(0, 0, table + r);
+  s.subject = icosphere(5, r, centre);
+  s.reconstruction = joined(icosphere(5, r + 0.0005, centre), tableTop(0.2, 80, table));
+  s.region.extend(Eigen::Vector3d(-0.25, -0.25, table - 0.05));
+  s.region.extend(Eigen::Vector3d(0.25, 0.25, table + 0.3));
+  return s;
+}
+
+TEST(SurfaceAccuracy, TableRingNearTheBaseCountsWithoutTheSupportCut) {
+  const Scene s = ballOnTable();
+  const SurfaceAccuracy acc =
+      surfaceAccuracy(s.reconstruction, s.subject, s.subject, s.region, 0.02);
+  // The table within 2 cm of the ball lies up to about 2 cm from its surface.
+  EXPECT_GT(acc.max_m, 0.01);
+  EXPECT_GT(acc.max_reconstruction_to_truth_m, 0.01);
+}
+
+TEST(SurfaceAccuracy, SupportCutLeavesTheSubjectsOwnError) {
+  const Scene s = ballOnTable();
+  const SurfaceAccuracy with_table = surfaceAccuracy(s.reconstruction, s.subject, s.subject,
+                                                     s.region, 0.02, Pose::Identity(), 0.75);
+  EXPECT_NEAR(with_table.mean_m, 0.0005, 0.0001);
+  // The cut keeps whole faces, so the two rims at the cut differ by up to an
+  // edge of the ball's mesh (about 3 mm here): the max is the rim, never the table.
+  EXPECT_LT(with_table.max_m, 0.0035);
+  // The same figures as a reconstruction that never had the table.
+  const TriangleMesh ball_only = icosphere(5, 0.0805, Vec3d(0, 0, 0.83));
+  const SurfaceAccuracy without_table =
+      surfaceAccuracy(ball_only, s.subject, s.subject, s.region, 0.02, Pose::Identity(), 0.75);
+  EXPECT_NEAR(with_table.mean_m, without_table.mean_m, 2e-5);
+  EXPECT_NEAR(with_table.max_m, without_table.max_m, 1e-4);
+}
+
+TEST(SurfaceAccuracy, SupportCutIsAHeightInTheGroundTruthsWorld) {
+  // The reconstruction's frame is 3 cm higher than the truth's: the cut
+  // follows the alignment, not the reconstruction's own z.
+  Scene s = ballOnTable();
+  for (Vec3f& v : s.reconstruction.vertices)
+    v.z() += 0.03f;
+  s.region.min.z() += 0.03;
+  s.region.max.z() += 0.03;
+  Pose T_truth_rec = Pose::Identity();
+  T_truth_rec.translation() = Eigen::Vector3d(0, 0, -0.03);
+  const SurfaceAccuracy acc =
+      surfaceAccuracy(s.reconstruction, s.subject, s.subject, s.region, 0.02, T_truth_rec, 0.75);
+  EXPECT_NEAR(acc.mean_m, 0.0005, 0.0001);
+  EXPECT_LT(acc.max_m, 0.0035);
+}
+
+}  // namespace
+}  // namespace headscan::fusion
