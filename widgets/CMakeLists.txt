@@ -75,9 +75,11 @@ vtk_module_autoinit(TARGETS headscan_widgets MODULES ${VTK_LIBRARIES})
 set(HEADSCAN_TS_FILES
   ${PROJECT_SOURCE_DIR}/translations/headscan_fr.ts
   ${PROJECT_SOURCE_DIR}/translations/headscan_zh_CN.ts)
-set_source_files_properties(${HEADSCAN_TS_FILES} PROPERTIES
+# English needs only the plural forms of the %n strings ("1 frame", "2 frames").
+set(HEADSCAN_TS_PLURALS_EN ${PROJECT_SOURCE_DIR}/translations/headscan_en.ts)
+set_source_files_properties(${HEADSCAN_TS_FILES} ${HEADSCAN_TS_PLURALS_EN} PROPERTIES
   OUTPUT_LOCATION ${PROJECT_BINARY_DIR}/translations)
-qt5_add_translation(HEADSCAN_QM_FILES ${HEADSCAN_TS_FILES})
+qt5_add_translation(HEADSCAN_QM_FILES ${HEADSCAN_TS_FILES} ${HEADSCAN_TS_PLURALS_EN})
 add_custom_target(headscan_translations ALL DEPENDS ${HEADSCAN_QM_FILES})
 add_dependencies(headscan_widgets headscan_translations)
 get_target_property(_lupdate Qt5::lupdate IMPORTED_LOCATION)
@@ -85,6 +87,9 @@ add_custom_target(headscan_lupdate
   COMMAND ${_lupdate} -no-obsolete -locations none
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/studio
           -ts ${HEADSCAN_TS_FILES}
+  COMMAND ${_lupdate} -no-obsolete -locations none -pluralonly -target-language en
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/studio
+          -ts ${HEADSCAN_TS_PLURALS_EN}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Updating the studio's .ts files from the sources"
   VERBATIM)

@@ -61,17 +61,19 @@ bool installLanguage(const QString& code) {
     translator().reset();
   }
   current() = QStringLiteral("en");
-  if (code.isEmpty() || code == QLatin1String("en")) return true;
+  const bool english = code.isEmpty() || code == QLatin1String("en");
   auto t = std::make_unique<StudioTranslator>();
   for (const QString& dir : searchDirs()) {
-    if (t->load(QStringLiteral("headscan_") + code, dir)) {
+    // English is the source language; its file holds only the plural forms
+    // of the %n strings, so without it the texts are still English.
+    if (t->load(QStringLiteral("headscan_") + (english ? QStringLiteral("en") : code), dir)) {
       QCoreApplication::installTranslator(t.get());
       translator() = std::move(t);
-      current() = code;
+      current() = english ? QStringLiteral("en") : code;
       return true;
     }
   }
-  return false;
+  return english;
 }
 
 QString installedLanguage() {

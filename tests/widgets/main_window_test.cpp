@@ -79,6 +79,20 @@ class MainWindowTest : public QObject {
 
   void cleanupTestCase() { w_.reset(); }
 
+  void englishHasPluralForms() {
+    // English is the source language, but "%n frame(s)" needs its plural
+    // forms from headscan_en.ts (the studio's own translator strips the
+    // namespace from the context, as for every language).
+    QVERIFY(installLanguage(QStringLiteral("en")));
+    const char* context = "headscan::studio::LiveScanRunPage";
+    const char* source =
+        "Done: %n frame(s) fused, mesh of %1 triangles. Finish adds it to the document.";
+    const QString one = QCoreApplication::translate(context, source, nullptr, 1);
+    const QString many = QCoreApplication::translate(context, source, nullptr, 36);
+    QVERIFY2(one.startsWith(QStringLiteral("Done: 1 frame fused")), qPrintable(one));
+    QVERIFY2(many.startsWith(QStringLiteral("Done: 36 frames fused")), qPrintable(many));
+  }
+
   void opensARealScanAsALayer() {
     const QString file = dataFile("heads/max-planck.obj");
     QVERIFY(w_->openPath(file));
