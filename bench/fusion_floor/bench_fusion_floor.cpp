@@ -57,26 +57,9 @@ double cpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-// The same cut as fusion::surfaceAccuracy (kept in step by hand; the bench
-// prints both figures so a drift shows): faces whose vertices all pass.
-TriangleMesh cut(const TriangleMesh& m, const std::vector<char>& keep) {
-  TriangleMesh out;
-  std::vector<int> map(m.vertices.size(), -1);
-  for (const Vec3i& f : m.faces) {
-    if (!keep[f[0]] || !keep[f[1]] || !keep[f[2]]) continue;
-    Vec3i g;
-    for (int k = 0; k < 3; ++k) {
-      int& idx = map[f[k]];
-      if (idx < 0) {
-        idx = static_cast<int>(out.vertices.size());
-        out.vertices.push_back(m.vertices[f[k]]);
-      }
-      g[k] = idx;
-    }
-    out.faces.push_back(g);
-  }
-  return out;
-}
+// The same cut as fusion::surfaceAccuracy (the bench prints both figures so
+// a drift in the rest of the replica shows).
+using fusion::cutMesh;
 
 bool inside(const AxisBox& b, const Vec3f& p) {
   const Vec3d q = p.cast<double>();
@@ -245,11 +228,11 @@ void diagnose(const Session& s, const Options& opt) {
     keep[i] = inside(inner, mesh.vertices[i]) &&
               subject_index.closest(mesh.vertices[i].cast<double>(), 0.02).face >= 0 &&
               mesh.vertices[i].z() >= support_min_z;
-  const TriangleMesh near = cut(mesh, keep);
+  const TriangleMesh near = cutMesh(mesh, keep);
   std::vector<char> keep_v(visible.vertices.size(), 0);
   for (std::size_t i = 0; i < keep_v.size(); ++i)
     keep_v[i] = inside(inner, visible.vertices[i]);
-  const TriangleMesh seen = cut(visible, keep_v);
+  const TriangleMesh seen = cutMesh(visible, keep_v);
   const compare::TriangleIndex near_index(near, "reconstruction");
   const compare::TriangleIndex seen_index(seen, "groundtruth/visible.ply");
   compare::SamplingParams sp;

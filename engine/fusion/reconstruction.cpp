@@ -302,7 +302,24 @@ double absoluteTrajectoryRmse(const std::map<int, Pose>& estimated, const Sessio
 
 namespace {
 
-// Faces whose three vertices pass `keep`, re-indexed.
+bool inside(const AxisBox& b, const Vec3f& p) {
+  const Eigen::Vector3d q = p.cast<double>();
+  return (q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all();
+}
+
+TriangleMesh transformed(const TriangleMesh& m, const Pose& T) {
+  TriangleMesh out = m;
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  for (Vec3f& v : out.vertices)
+    v = R * v + t;
+  for (Vec3f& n : out.normals)
+    n = R * n;
+  return out;
+}
+
+}  // namespace
+
 TriangleMesh cutMesh(const TriangleMesh& m, const std::vector<char>& keep) {
   TriangleMesh out;
   std::vector<int> map(m.vertices.size(), -1);
@@ -321,24 +338,6 @@ TriangleMesh cutMesh(const TriangleMesh& m, const std::vector<char>& keep) {
   }
   return out;
 }
-
-bool inside(const AxisBox& b, const Vec3f& p) {
-  const Eigen::Vector3d q = p.cast<double>();
-  return (q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all();
-}
-
-TriangleMesh transformed(const TriangleMesh& m, const Pose& T) {
-  TriangleMesh out = m;
-  const Eigen::Matrix3f R = T.linear().cast<float>();
-  const Eigen::Vector3f t = T.translation().cast<float>();
-  for (Vec3f& v : out.vertices)
-    v = R * v + t;
-  for (Vec3f& n : out.normals)
-    n = R * n;
-  return out;
-}
-
-}  // namespace
 
 SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const TriangleMesh& subject_in,
                                 const TriangleMesh& visible_in, const AxisBox& region,

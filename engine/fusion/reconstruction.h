@@ -97,6 +97,11 @@ struct SurfaceAccuracy {
   Eigen::Vector3d worst_point_m = Eigen::Vector3d::Zero();
 };
 
+/// The faces of `m` whose three vertices have `keep` set, with their
+/// vertices re-indexed (no other attribute kept): the cut surfaceAccuracy
+/// makes on both sides. @pre keep.size() == m.vertices.size().
+TriangleMesh cutMesh(const TriangleMesh& m, const std::vector<char>& keep);
+
 /// Two-sided distance between the reconstruction near the subject (within
 /// `near_m` of `subject`) and the subject's seen surface `visible`, with the
 /// comparison engine (exact closest points, 200k face samples each way).

@@ -26,15 +26,6 @@ TriangleMesh tableTop(double half_width, int n, double z) {
   return m;
 }
 
-TriangleMesh joined(TriangleMesh a, const TriangleMesh& b) {
-  const int offset = static_cast<int>(a.vertices.size());
-  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (const auto& f : b.faces)
-    a.faces.push_back({f[0] + offset, f[1] + offset, f[2] + offset});
-  a.normals.clear();
-  return a;
-}
-
 struct Scene {
   TriangleMesh subject;         // a ball resting on the table top z = 0.75
   TriangleMesh reconstruction;  // the ball 0.5 mm too large, and the table round it
@@ -46,7 +37,8 @@ Scene ballOnTable() {
   const double r = 0.08, table = 0.75;
   const Vec3d centre(0, 0, table + r);
   s.subject = icosphere(5, r, centre);
-  s.reconstruction = joined(icosphere(5, r + 0.0005, centre), tableTop(0.2, 80, table));
+  s.reconstruction = icosphere(5, r + 0.0005, centre);
+  s.reconstruction.append(tableTop(0.2, 80, table));
   s.region.extend(Eigen::Vector3d(-0.25, -0.25, table - 0.05));
   s.region.extend(Eigen::Vector3d(0.25, 0.25, table + 0.3));
   return s;
