@@ -16,9 +16,9 @@
 // frame's depth within 1 cm of the point's), the incidence angles of those
 // rays, the mean depth residual, and the fused TSDF along the normal. --csv
 // writes every worst sample with those figures (one file per session).
-// --support-cut M: the diagnosis (the "replica" figures and the worst
-// samples, not the metric's line) without reconstruction below the
-// manifest's support plane + M (the table top beside the subject's base).
+// --support-cut M: the replica and the worst samples leave out both sides
+// below the manifest's support plane + M (the table top beside the
+// subject's base); the default 0.005 is the metric's own cut, < 0 keeps all.
 // --params: FusionParams fields (the session JSON's form) over the defaults;
 // --tsdf: TsdfOptions fields over theirs, e.g. '{"mesh_min_weight": 2}'.
 // Load-independent figures except the CPU ms/frame of integration.
@@ -144,7 +144,7 @@ struct Options {
   int clusters = 6;
   fs::path csv_dir;
   fusion::TsdfOptions tsdf;
-  double support_cut_m = -1;  // < 0: off
+  double support_cut_m = 0.005;  // the metric's own; < 0: off
 };
 
 fusion::TsdfOptions tsdfOptions(const std::string& text) {
@@ -196,8 +196,8 @@ void diagnose(const Session& s, const Options& opt) {
   const TriangleMesh subject = readMesh(s.groundTruthSubjectMesh());
   const TriangleMesh visible = readMesh(s.groundTruthVisibleMesh());
   const AxisBox box = fusion::volumeBox(params.volume);
-  const fusion::SurfaceAccuracy acc =
-      fusion::surfaceAccuracy(mesh, subject, visible, box, 0.02, Pose::Identity());
+  const fusion::SurfaceAccuracy acc = fusion::surfaceAccuracy(
+      mesh, subject, visible, box, 0.02, Pose::Identity(), fusion::groundTruthSupportZ(s));
   std::sort(cpu.begin(), cpu.end());
   std::printf(
       "\n== %s: %d frames, fused at ground-truth poses (fuse CPU ms/frame median %.1f)\n"
@@ -215,9 +215,8 @@ void diagnose(const Session& s, const Options& opt) {
   double support_min_z = -1e9;
   if (opt.support_cut_m >= 0) {
     const auto& sc = s.manifest().scene;
-    if (!sc.is_object() || !sc.contains("support_z_m") || !sc["support_z_m"].is_number())
-      throw InputError(s.directory(), "--support-cut needs manifest scene.support_z_m");
-    support_min_z = sc["support_z_m"].get<double>() + opt.support_cut_m;
+    if (sc.is_object() && sc.contains("support_z_m") && sc["support_z_m"].is_number())
+      support_min_z = sc["support_z_m"].get<double>() + opt.support_cut_m;
   }
   AxisBox inner = box;
   inner.min += Vec3d::Constant(0.01);
@@ -231,7 +230,7 @@ void diagnose(const Session& s, const Options& opt) {
   const TriangleMesh near = cutMesh(mesh, keep);
   std::vector<char> keep_v(visible.vertices.size(), 0);
   for (std::size_t i = 0; i < keep_v.size(); ++i)
-    keep_v[i] = inside(inner, visible.vertices[i]);
+    keep_v[i] = inside(inner, visible.vertices[i]) && visible.vertices[i].z() >= support_min_z;
   const TriangleMesh seen = cutMesh(visible, keep_v);
   const compare::TriangleIndex near_index(near, "reconstruction");
   const compare::TriangleIndex seen_index(seen, "groundtruth/visible.ply");
