@@ -1529,6 +1529,10 @@
 <context>
     <name>PropertiesPanel</name>
     <message>
+        <source>not closed</source>
+        <translation>non fermé</translation>
+    </message>
+    <message>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
@@ -2040,8 +2044,12 @@ La coque imprimable est mesurée une fois écrite.</translation>
         <translation>Marge dans le volume :</translation>
     </message>
     <message>
-        <source>Camera loop extent (d_loop):</source>
-        <translation>Étendue de la boucle de la caméra (d_loop) :</translation>
+        <source>Camera loop extent:</source>
+        <translation>Étendue de la boucle de la caméra :</translation>
+    </message>
+    <message>
+        <source>The largest extent of the camera loop in x or y: the paper&apos;s rule scales by the printer&apos;s volume over it.</source>
+        <translation>La plus grande étendue de la boucle de la caméra en x ou en y : la règle de l&apos;article met à l&apos;échelle par le volume de l&apos;imprimante divisé par celle-ci.</translation>
     </message>
     <message>
         <source>Printable shell</source>

@@ -1518,6 +1518,10 @@
 <context>
     <name>PropertiesPanel</name>
     <message>
+        <source>not closed</source>
+        <translation>未闭合</translation>
+    </message>
+    <message>
         <source>%1 mm</source>
         <translation>%1 毫米</translation>
     </message>
@@ -2029,8 +2033,12 @@ The printable shell is measured when it is written.</source>
         <translation>打印空间内的边距：</translation>
     </message>
     <message>
-        <source>Camera loop extent (d_loop):</source>
-        <translation>相机环路范围（d_loop）：</translation>
+        <source>Camera loop extent:</source>
+        <translation>相机环路范围：</translation>
+    </message>
+    <message>
+        <source>The largest extent of the camera loop in x or y: the paper&apos;s rule scales by the printer&apos;s volume over it.</source>
+        <translation>相机环路在 x 或 y 方向上的最大范围：论文的规则按打印机体积与它之比缩放。</translation>
     </message>
     <message>
         <source>Printable shell</source>

@@ -49,8 +49,10 @@ PropertiesPanel::PropertiesPanel(Document* doc, QWidget* parent) : QWidget(paren
            l->units == QLatin1String("m")
                ? tr("%1 cm²").arg(QLocale().toString(s.area * 1e4, 'f', 1))
                : QLocale().toString(s.area, 'g', 5));
+    // The enclosed volume is only defined for a closed surface.
     setRow(QStringLiteral("volume"), tr("Volume"),
-           l->units == QLatin1String("m")
+           !s.watertight ? tr("not closed")
+           : l->units == QLatin1String("m")
                ? tr("%1 cm³").arg(QLocale().toString(s.volume * 1e6, 'f', 1))
                : QLocale().toString(s.volume, 'g', 5));
     setRow(QStringLiteral("components"), tr("Components"),

@@ -65,7 +65,11 @@ ScaleSetupPage::ScaleSetupPage(ScaleWizard* wizard) : QWizardPage(wizard), wizar
   sf->addRow(tr("Rule:"), mode_);
   sf->addRow(tr("Printed height:"), height_);
   sf->addRow(tr("Margin in the volume:"), margin_);
-  sf->addRow(tr("Camera loop extent (d_loop):"), loop_);
+  // The paper names this d_loop (sf = l_vol / d_loop); the label says what it is.
+  loop_->setToolTip(
+      tr("The largest extent of the camera loop in x or y: the paper's rule scales by "
+         "the printer's volume over it."));
+  sf->addRow(tr("Camera loop extent:"), loop_);
   side->addWidget(sbox);
   auto* pbox = new QGroupBox(tr("Printable shell"), this);
   auto* pf = new QFormLayout(pbox);
