@@ -188,7 +188,9 @@ class LiveScanWizardTest : public QObject {
       ~English() { installLanguage(QStringLiteral("en")); }
     } english;
     std::unique_ptr<QWizard> holder;
-    LiveScanWizard* w = open(holder, 12);
+    // As many frames as the English run: with 12 on the loop (30 degrees
+    // apart) tracking is lost, which is right but not what this page shows.
+    LiveScanWizard* w = open(holder, 36);
     QVERIFY(QTest::qWaitForWindowExposed(w));
     w->next();
     auto* run = w->runPage();
