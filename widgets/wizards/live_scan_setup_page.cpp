@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "widgets/wizards/live_scan_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -54,6 +55,7 @@ LiveScanSetupPage::LiveScanSetupPage(LiveScanWizard* wizard)
   rf->addRow(tr("Weight of the ICP pose (the rest: IMU and odometry):"), weight_);
   layout->addWidget(rec);
   layout->addStretch(1);
+  alignFormLabels({cf, rf});
 }
 
 bool LiveScanSetupPage::validatePage() {
