@@ -150,6 +150,9 @@ class RecordVerb : public Verb {
       }
     };
     const recording::RecordingResult r = recorder.run(Progress(&cancel), show, tty ? 0.25 : 1.0);
+    // The final counters always, also for a scan shorter than one report
+    // interval (20 frames take 0.7 s): they are what the session holds.
+    show(r.status);
     if (lineOpen) std::cerr << '\n';
 
     nlohmann::json j = {{"session", std::filesystem::absolute(r.session).string()},
