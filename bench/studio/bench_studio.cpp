@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/meshing/primitives.h"
 #include "widgets/document.h"
 #include "widgets/undo_commands.h"
 #include "widgets/view3d.h"
@@ -117,19 +118,9 @@ void benchStartup(int runs) {
 
 std::shared_ptr<TriangleMesh> millionTriangles() {
   // The same wavy sheet as the GUI test: (n-1)^2 * 2 = 1,002,528 triangles.
-  auto mesh = std::make_shared<TriangleMesh>();
-  const int n = 709;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      mesh->vertices.emplace_back(i * 0.001f, j * 0.001f,
-                                  0.02f * std::sin(i * 0.05f) * std::cos(j * 0.05f));
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i;
-      mesh->faces.emplace_back(a, a + 1, a + n + 1);
-      mesh->faces.emplace_back(a, a + n + 1, a + n);
-    }
-  return mesh;
+  return std::make_shared<TriangleMesh>(heightFieldGrid(709, 0.001, {0, 0}, [](double x, double y) {
+    return 0.02 * std::sin(x * 50) * std::cos(y * 50);
+  }));
 }
 
 void benchFrames(int frames) {

@@ -60,4 +60,26 @@ TriangleMesh icosphere(int subdivisions, double radius, const Vec3d& center) {
   return mesh;
 }
 
+TriangleMesh heightFieldGrid(int n, double spacing, const Eigen::Vector2d& origin,
+                             const std::function<double(double, double)>& height) {
+  if (n < 2) throw InputError(std::string("heightFieldGrid"), "needs at least 2 x 2 vertices");
+  if (!std::isfinite(spacing) || !(spacing > 0.0))
+    throw InputError(std::string("heightFieldGrid"), "spacing must be finite and positive");
+  TriangleMesh m;
+  m.vertices.reserve(std::size_t(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = origin.x() + i * spacing, y = origin.y() + j * spacing;
+      m.vertices.emplace_back(float(x), float(y), float(height(x, y)));
+    }
+  m.faces.reserve(std::size_t(n - 1) * (n - 1) * 2);
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i;
+      m.faces.emplace_back(a, a + 1, a + n + 1);
+      m.faces.emplace_back(a, a + n + 1, a + n);
+    }
+  return m;
+}
+
 }  // namespace headscan

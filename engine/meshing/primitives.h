@@ -2,6 +2,8 @@
 // Meshes built in code: test subjects with known answers (PMP's habit) and
 // the analytic pairs of the comparison bench.
 
+#include <functional>
+
 #include "engine/core/mesh.h"
 
 namespace headscan {
@@ -16,5 +18,13 @@ namespace headscan {
 ///      radius finite and > 0.
 /// @throws InputError (source "icosphere") otherwise.
 TriangleMesh icosphere(int subdivisions, double radius = 1.0, const Vec3d& center = Vec3d::Zero());
+
+/// A height field: `n` x `n` vertices spaced `spacing` apart from `origin`
+/// (x, y) with z = height(x, y), two triangles a cell, wound counter-clockwise
+/// seen from +z; (n - 1)^2 * 2 faces, open (its border is a boundary).
+/// @pre n >= 2, spacing finite and > 0. @throws InputError (source
+/// "heightFieldGrid") otherwise.
+TriangleMesh heightFieldGrid(int n, double spacing, const Eigen::Vector2d& origin,
+                             const std::function<double(double, double)>& height);
 
 }  // namespace headscan

@@ -17,6 +17,7 @@
 #include <regex>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "engine/session/session.h"
 #include "tests/support/test_support.h"
@@ -50,6 +51,30 @@ int lastPrintedAcknowledged(const std::string& err) {
   return best;
 }
 
+/// Starts `headscan ARGS...` in a child process with stdin on /dev/null and
+/// stdout / stderr into the given files (empty: /dev/null), so a test can
+/// signal it mid-scan. Returns the child's pid (-1 when fork fails).
+pid_t spawnCli(const std::vector<std::string>& args, const std::filesystem::path& out_file,
+               const std::filesystem::path& err_file) {
+  const std::string cli = test::cliPath().string();
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(cli.c_str()));
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  const int null = ::open("/dev/null", O_RDWR);
+  const auto sink = [null](const std::filesystem::path& f) {
+    return f.empty() ? null : ::open(f.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  };
+  ::dup2(null, 0);
+  ::dup2(sink(out_file), 1);
+  ::dup2(sink(err_file), 2);
+  ::execv(cli.c_str(), argv.data());
+  ::_exit(127);
+}
+
 TEST(CliRecord, SimulatedScanWithJsonResult) {
   const auto dir = test::scratchDir("cli-record-sim");
   const auto out = dir / "scan";
@@ -73,19 +98,10 @@ TEST(CliRecord, KilledMidScanKeepsEveryAcknowledgedFrameAndReconstructs) {
   const auto dir = test::scratchDir("cli-record-kill");
   const auto out = dir / "scan";
   const auto errFile = dir / "record.err";
-  const pid_t pid = ::fork();
+  const pid_t pid = spawnCli(
+      {"record", "--camera", "sim", "--robot", "sim", "--frames", "3000", "--out", out.string()},
+      {}, errFile);
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int err = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = ::open("/dev/null", O_RDWR);
-    ::dup2(null, 0);
-    ::dup2(null, 1);
-    ::dup2(err, 2);
-    const std::string cli = test::cliPath().string();
-    ::execl(cli.c_str(), cli.c_str(), "record", "--camera", "sim", "--robot", "sim", "--frames",
-            "3000", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Kill it once it has acknowledged a dozen frames and printed its counters.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int seen = 0;
@@ -126,19 +142,9 @@ TEST(CliRecord, CtrlCStopsInOrderAndClosesTheSession) {
   const auto dir = test::scratchDir("cli-record-sigint");
   const auto out = dir / "scan";
   const auto json = dir / "record.json";
-  const pid_t pid = ::fork();
+  const pid_t pid = spawnCli(
+      {"record", "--camera", "sim", "--robot", "sim", "--out", out.string(), "--json"}, json, {});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int o = ::open(json.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = ::open("/dev/null", O_RDWR);
-    ::dup2(null, 0);
-    ::dup2(o, 1);
-    ::dup2(null, 2);
-    const std::string cli = test::cliPath().string();
-    ::execl(cli.c_str(), cli.c_str(), "record", "--camera", "sim", "--robot", "sim", "--out",
-            out.c_str(), "--json", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline &&
          !(std::filesystem::exists(out / "frames.csv") && acknowledgedLines(out) >= 3))
@@ -202,19 +208,10 @@ TEST(CliRecord, SerialBoardOnAPtyWithInjectedFaultsGivesGapsNotInventedSamples) 
   const auto dir = test::scratchDir("cli-record-board");
   const auto out = dir / "scan";
   const auto json = dir / "record.json";
-  const pid_t rec = ::fork();
+  const pid_t rec = spawnCli({"record", "--camera", "sim", "--robot", path, "--seconds", "4",
+                              "--out", out.string(), "--json"},
+                             json, {});
   ASSERT_GE(rec, 0);
-  if (rec == 0) {
-    const int o = ::open(json.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = ::open("/dev/null", O_RDWR);
-    ::dup2(null, 0);
-    ::dup2(o, 1);
-    ::dup2(null, 2);
-    const std::string cli = test::cliPath().string();
-    ::execl(cli.c_str(), cli.c_str(), "record", "--camera", "sim", "--robot", path.c_str(),
-            "--seconds", "4", "--out", out.c_str(), "--json", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Faults once frames are being recorded: lost frames, then a stall.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline &&

@@ -23,6 +23,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/mesh_io.h"
+#include "engine/meshing/primitives.h"
 #include "tests/widgets/gui_test.h"
 #include "widgets/document.h"
 #include "widgets/layer_panel.h"
@@ -361,18 +362,11 @@ class MainWindowTest : public QObject {
   // time per frame while orbiting a million-triangle mesh on this machine's
   // renderer (Mesa under Xvfb in CI).
   void reportsTheFrameTimeOfAMillionTriangles() {
-    auto mesh = std::make_shared<TriangleMesh>();
-    const int n = 709;  // (n-1)^2 * 2 = 1,002,528 triangles: a wavy sheet
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        mesh->vertices.emplace_back(i * 0.001f, j * 0.001f,
-                                    0.02f * std::sin(i * 0.05f) * std::cos(j * 0.05f));
-    for (int j = 0; j + 1 < n; ++j)
-      for (int i = 0; i + 1 < n; ++i) {
-        const int a = j * n + i;
-        mesh->faces.emplace_back(a, a + 1, a + n + 1);
-        mesh->faces.emplace_back(a, a + n + 1, a + n);
-      }
+    // (709 - 1)^2 * 2 = 1,002,528 triangles: a wavy sheet.
+    auto mesh =
+        std::make_shared<TriangleMesh>(heightFieldGrid(709, 0.001, {0, 0}, [](double x, double y) {
+          return 0.02 * std::sin(x * 50) * std::cos(y * 50);
+        }));
     QVERIFY(mesh->faces.size() >= 1000000);
     Layer l;
     l.name = QStringLiteral("million");

@@ -10,22 +10,6 @@
 namespace headscan::fusion {
 namespace {
 
-// A square grid of `n` x `n` cells in the plane z, centred on the z axis.
-TriangleMesh tableTop(double half_width, int n, double z) {
-  TriangleMesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      m.vertices.emplace_back(float(-half_width + 2 * half_width * i / n),
-                              float(-half_width + 2 * half_width * j / n), float(z));
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.faces.push_back({a, b, d});
-      m.faces.push_back({a, d, c});
-    }
-  return m;
-}
-
 struct Scene {
   TriangleMesh subject;         // a ball resting on the table top z = 0.75
   TriangleMesh reconstruction;  // the ball 0.5 mm too large, and the table round it
@@ -38,7 +22,8 @@ Scene ballOnTable() {
   const Vec3d centre(0, 0, table + r);
   s.subject = icosphere(5, r, centre);
   s.reconstruction = icosphere(5, r + 0.0005, centre);
-  s.reconstruction.append(tableTop(0.2, 80, table));
+  s.reconstruction.append(
+      heightFieldGrid(81, 0.005, {-0.2, -0.2}, [table](double, double) { return table; }));
   s.region.extend(Eigen::Vector3d(-0.25, -0.25, table - 0.05));
   s.region.extend(Eigen::Vector3d(0.25, 0.25, table + 0.3));
   return s;

@@ -60,3 +60,27 @@ TEST(Icosphere, BadArgumentsAreRefused) {
 
 }  // namespace
 }  // namespace headscan
+
+namespace headscan {
+namespace {
+
+TEST(HeightFieldGrid, CountsHeightsAndUpwardWinding) {
+  const TriangleMesh m =
+      heightFieldGrid(4, 0.5, {1.0, -1.0}, [](double x, double y) { return x + 2 * y; });
+  ASSERT_EQ(m.vertices.size(), 16u);
+  ASSERT_EQ(m.faces.size(), 18u);
+  EXPECT_FLOAT_EQ(m.vertices[5].x(), 1.5f);
+  EXPECT_FLOAT_EQ(m.vertices[5].y(), -0.5f);
+  EXPECT_FLOAT_EQ(m.vertices[5].z(), 0.5f);
+  const TriangleMesh flat = heightFieldGrid(3, 1.0, {0, 0}, [](double, double) { return 0.0; });
+  for (const Vec3i& f : flat.faces) {
+    const Vec3f n = (flat.vertices[f[1]] - flat.vertices[f[0]])
+                        .cross(flat.vertices[f[2]] - flat.vertices[f[0]]);
+    EXPECT_GT(n.z(), 0.0f);
+  }
+  EXPECT_THROW(heightFieldGrid(1, 1.0, {0, 0}, [](double, double) { return 0.0; }), InputError);
+  EXPECT_THROW(heightFieldGrid(3, 0.0, {0, 0}, [](double, double) { return 0.0; }), InputError);
+}
+
+}  // namespace
+}  // namespace headscan
