@@ -179,16 +179,8 @@
         <translation>aucune image de profondeur n&apos;est arrivée</translation>
     </message>
     <message>
-        <source>%1 IMU samples at %2 Hz, |g| = %3 m/s², field %4 µT</source>
-        <translation>%1 échantillons IMU à %2 Hz, |g| = %3 m/s², champ %4 µT</translation>
-    </message>
-    <message>
         <source>the sensor sent no samples</source>
         <translation>le capteur n&apos;a envoyé aucun échantillon</translation>
-    </message>
-    <message>
-        <source>encoders answer: %1 / %2 ticks over %3 s; circle of %4 m at %5 / %6 rpm</source>
-        <translation>les codeurs répondent : %1 / %2 impulsions en %3 s ; cercle de %4 m à %5 / %6 tr/min</translation>
     </message>
     <message>
         <source>the robot did not answer</source>
@@ -223,20 +215,32 @@
         <translation>arrêtée par son chien de garde</translation>
     </message>
     <message>
-        <source>board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks</source>
-        <translation>carte %1, protocole %2, micrologiciel %3, état %4 ; en %5 s à 13 / 16 tr/min : %6 mesures IMU et %7 d&apos;odométrie, roues %8 / %9 impulsions</translation>
-    </message>
-    <message>
-        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot board&apos;s wheels turn for half a second.</source>
-        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;une carte de robot tournent une demi-seconde.</translation>
-    </message>
-    <message>
         <source>the board did not answer (details in the log)</source>
         <translation>la carte n&apos;a pas répondu (détails dans le journal)</translation>
     </message>
     <message>
         <source>failed</source>
         <translation>échec</translation>
+    </message>
+    <message>
+        <source>|g| = %1 m/s², expected %2 ± %3</source>
+        <translation>|g| = %1 m/s², attendu %2 ± %3</translation>
+    </message>
+    <message>
+        <source>board %1, protocol %2, firmware %3, state %4; driven %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks; %10</source>
+        <translation>carte %1, protocole %2, micrologiciel %3, état %4 ; roulé %5 s à 13 / 16 tr/min : %6 mesures IMU et %7 d&apos;odométrie, roues %8 / %9 impulsions ; %10</translation>
+    </message>
+    <message>
+        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot&apos;s wheels turn for half a second at 13 / 16 rpm, and its accelerometer must read gravity within %1 m/s².</source>
+        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13 / 16 tr/min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
+    </message>
+    <message>
+        <source>%1 IMU samples in %2 s (%3 Hz), %4, field %5 µT</source>
+        <translation>%1 mesures IMU en %2 s (%3 Hz), %4, champ %5 µT</translation>
+    </message>
+    <message>
+        <source>encoders answer: %1 / %2 ticks in %3 s at %4 / %5 rpm (a circle of %6 m)</source>
+        <translation>les codeurs répondent : %1 / %2 impulsions en %3 s à %4 / %5 tr/min (un cercle de %6 m)</translation>
     </message>
 </context>
 <context>
@@ -887,6 +891,21 @@
             <numerusform>%n échantillon au-delà de %1 (la dernière barre)</numerusform>
             <numerusform>%n échantillons au-delà de %1 (la dernière barre)</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>Languages</name>
+    <message>
+        <source>French</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simplified Chinese</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>English</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1636,6 +1655,10 @@
         <source>RMS (A → B)</source>
         <translation>RMS (A → B)</translation>
     </message>
+    <message>
+        <source>%1 × %2 × %3 mm</source>
+        <translation>%1 × %2 × %3 mm</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1722,10 +1745,6 @@
         <translation>Démarrage du robot</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: motors off. Close the wizard to reset.</source>
-        <translation>ARRÊT D&apos;URGENCE : moteurs coupés. Fermez l&apos;assistant pour réarmer.</translation>
-    </message>
-    <message>
         <source>Robot emergency stop at %1 s</source>
         <translation>Arrêt d&apos;urgence du robot à %1 s</translation>
     </message>
@@ -1788,6 +1807,10 @@
     <message>
         <source>Simulator truth (a real robot does not know it): odometry %1 cm off, IMU + odometry %2 cm off.</source>
         <translation>Vérité du simulateur (inconnue d&apos;un vrai robot) : odométrie décalée de %1 cm, IMU + odométrie de %2 cm.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: motors off. This run cannot be finished: Cancel closes the wizard and resets the robot.</source>
+        <translation>ARRÊT D&apos;URGENCE : moteurs coupés. Ce parcours ne peut pas être terminé : Annuler ferme l&apos;assistant et réarme le robot.</translation>
     </message>
 </context>
 <context>
@@ -1939,12 +1962,6 @@
         <translation>Aucun hôte d&apos;impression - ajoutez-en un dans les Paramètres</translation>
     </message>
     <message>
-        <source>Printed size (scaled model): %1
-The printable shell is measured when it is written.</source>
-        <translation>Taille imprimée (modèle mis à l&apos;échelle) : %1
-La coque imprimable est mesurée une fois écrite.</translation>
-    </message>
-    <message>
         <source>Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.</source>
         <translation>Taille imprimée (coque imprimable) : %1 × %2 × %3 mm, %4 triangles.</translation>
     </message>
@@ -1963,6 +1980,14 @@ La coque imprimable est mesurée une fois écrite.</translation>
     <message>
         <source>%1 written: %2</source>
         <translation>%1 écrit : %2</translation>
+    </message>
+    <message>
+        <source>Printed size (scaled model): %1
+%2
+The printable shell is measured when it is written.</source>
+        <translation>Taille imprimée (modèle mis à l&apos;échelle) : %1
+%2
+La coque imprimable est mesurée une fois écrite.</translation>
     </message>
 </context>
 <context>
@@ -2099,12 +2124,16 @@ La coque imprimable est mesurée une fois écrite.</translation>
         <translation>%1 (impression, %2)</translation>
     </message>
     <message>
-        <source>%1 × %2 × %3 mm (scale %4)</source>
-        <translation>%1 × %2 × %3 mm (échelle %4)</translation>
-    </message>
-    <message>
         <source>%1, turned 90°</source>
         <translation>%1, tourné de 90°</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 mm</source>
+        <translation>%1 × %2 × %3 mm</translation>
+    </message>
+    <message>
+        <source>Scale: %1</source>
+        <translation>Échelle : %1</translation>
     </message>
 </context>
 <context>

@@ -177,16 +177,8 @@
         <translation>未收到深度帧</translation>
     </message>
     <message>
-        <source>%1 IMU samples at %2 Hz, |g| = %3 m/s², field %4 µT</source>
-        <translation>%1 个 IMU 采样，%2 Hz，|g| = %3 m/s²，磁场 %4 µT</translation>
-    </message>
-    <message>
         <source>the sensor sent no samples</source>
         <translation>传感器未发送任何采样</translation>
-    </message>
-    <message>
-        <source>encoders answer: %1 / %2 ticks over %3 s; circle of %4 m at %5 / %6 rpm</source>
-        <translation>编码器有响应：%3 秒内 %1 / %2 个脉冲；%5 / %6 转/分时圆半径 %4 米</translation>
     </message>
     <message>
         <source>the robot did not answer</source>
@@ -221,20 +213,32 @@
         <translation>被看门狗停止</translation>
     </message>
     <message>
-        <source>board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks</source>
-        <translation>主板 %1，协议 %2，固件 %3，状态 %4；以 13 / 16 转/分运行 %5 秒：%6 个 IMU 采样和 %7 个里程计采样，车轮 %8 / %9 个脉冲</translation>
-    </message>
-    <message>
-        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot board&apos;s wheels turn for half a second.</source>
-        <translation>逐一向每个设备请求数据：一帧深度图、传感器采样、编码器计数。机器人主板的车轮会转动半秒。</translation>
-    </message>
-    <message>
         <source>the board did not answer (details in the log)</source>
         <translation>主板没有响应（详情见日志）</translation>
     </message>
     <message>
         <source>failed</source>
         <translation>失败</translation>
+    </message>
+    <message>
+        <source>|g| = %1 m/s², expected %2 ± %3</source>
+        <translation>|g| = %1 m/s²，应为 %2 ± %3</translation>
+    </message>
+    <message>
+        <source>board %1, protocol %2, firmware %3, state %4; driven %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks; %10</source>
+        <translation>主板 %1，协议 %2，固件 %3，状态 %4；以 13 / 16 转/分运行 %5 秒：%6 个 IMU 采样和 %7 个里程计采样，车轮 %8 / %9 个脉冲；%10</translation>
+    </message>
+    <message>
+        <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot&apos;s wheels turn for half a second at 13 / 16 rpm, and its accelerometer must read gravity within %1 m/s².</source>
+        <translation>逐一向每个设备请求数据：一帧深度图、传感器采样、编码器计数。机器人的车轮以 13 / 16 转/分转动半秒，其加速度计读数须与重力相差不超过 %1 m/s²。</translation>
+    </message>
+    <message>
+        <source>%1 IMU samples in %2 s (%3 Hz), %4, field %5 µT</source>
+        <translation>%2 秒内 %1 个 IMU 采样（%3 Hz），%4，磁场 %5 µT</translation>
+    </message>
+    <message>
+        <source>encoders answer: %1 / %2 ticks in %3 s at %4 / %5 rpm (a circle of %6 m)</source>
+        <translation>编码器有响应：以 %4 / %5 转/分在 %3 秒内 %1 / %2 个脉冲（圆半径 %6 米）</translation>
     </message>
 </context>
 <context>
@@ -399,7 +403,7 @@
     </message>
     <message>
         <source>Scale: %1</source>
-        <translation>缩放：%1</translation>
+        <translation>比例：%1</translation>
     </message>
     <message>
         <source>%1, converged</source>
@@ -877,6 +881,21 @@
         <translation>
             <numerusform>超出 %1 的样本 %n 个（最后一根柱）</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>Languages</name>
+    <message>
+        <source>French</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simplified Chinese</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>English</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1625,6 +1644,10 @@
         <source>RMS (A → B)</source>
         <translation>均方根（A → B）</translation>
     </message>
+    <message>
+        <source>%1 × %2 × %3 mm</source>
+        <translation>%1 × %2 × %3 毫米</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1711,10 +1734,6 @@
         <translation>正在启动机器人</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: motors off. Close the wizard to reset.</source>
-        <translation>紧急停止：电机已关闭。关闭向导以复位。</translation>
-    </message>
-    <message>
         <source>Robot emergency stop at %1 s</source>
         <translation>机器人在 %1 秒时紧急停止</translation>
     </message>
@@ -1777,6 +1796,10 @@
     <message>
         <source>Simulator truth (a real robot does not know it): odometry %1 cm off, IMU + odometry %2 cm off.</source>
         <translation>模拟器真值（真实机器人无从得知）：里程计偏差 %1 厘米，IMU + 里程计偏差 %2 厘米。</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: motors off. This run cannot be finished: Cancel closes the wizard and resets the robot.</source>
+        <translation>紧急停止：电机已关闭。本次运行无法完成：点击“取消”关闭向导并复位机器人。</translation>
     </message>
 </context>
 <context>
@@ -1928,12 +1951,6 @@
         <translation>没有打印主机 - 请在设置中添加</translation>
     </message>
     <message>
-        <source>Printed size (scaled model): %1
-The printable shell is measured when it is written.</source>
-        <translation>打印尺寸（缩放后的模型）：%1
-可打印外壳在写入后测量。</translation>
-    </message>
-    <message>
         <source>Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.</source>
         <translation>打印尺寸（可打印外壳）：%1 × %2 × %3 毫米，%4 个三角形。</translation>
     </message>
@@ -1952,6 +1969,14 @@ The printable shell is measured when it is written.</source>
     <message>
         <source>%1 written: %2</source>
         <translation>已写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>Printed size (scaled model): %1
+%2
+The printable shell is measured when it is written.</source>
+        <translation>打印尺寸（缩放后的模型）：%1
+%2
+可打印外壳在写出时测量。</translation>
     </message>
 </context>
 <context>
@@ -2088,12 +2113,16 @@ The printable shell is measured when it is written.</source>
         <translation>%1（打印，%2）</translation>
     </message>
     <message>
-        <source>%1 × %2 × %3 mm (scale %4)</source>
-        <translation>%1 × %2 × %3 毫米（比例 %4）</translation>
-    </message>
-    <message>
         <source>%1, turned 90°</source>
         <translation>%1，旋转 90°</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 mm</source>
+        <translation>%1 × %2 × %3 毫米</translation>
+    </message>
+    <message>
+        <source>Scale: %1</source>
+        <translation>比例：%1</translation>
     </message>
 </context>
 <context>
