@@ -122,6 +122,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
     out.sigma_m.assign(n, 0.f);
     out.part.assign(n, -1);
     out.face.assign(n, -1);
+    out.mixed.assign(n, 0);
   }
   const KinectNoiseParams& nz = noise_;
   const Eigen::Matrix3f R = T.linear().cast<float>();
@@ -235,6 +236,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
       for (int u = 0; u < W; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * W + u;
         const float z0 = out.clean_m[i];
+        out.mixed[i] = 0;
         if (z0 <= 0.f) {
           out.depth_m[i] = 0.f;
           continue;
@@ -263,6 +265,7 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
           if (best > flyT && draws.uniform(kFlyChance) < nz.flying_probability) {
             const double a = draws.uniform(kFlyMix);
             z = z0 + a * (zn - z0);
+            out.mixed[i] = 1;
           }
         }
         if (nz.multipath && u >= mr && v >= mr && u + mr < W && v + mr < H) {
@@ -287,6 +290,15 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
       }
     }
   });
+}
+
+void markCleanlySeenFaces(const RenderBuffers& b, int part, std::vector<std::uint8_t>& seen) {
+  const std::size_t n = std::min({b.part.size(), b.face.size(), b.mixed.size()});
+  for (std::size_t k = 0; k < n; ++k) {
+    if (b.part[k] != part || b.face[k] < 0 || b.mixed[k] || !(b.depth_m[k] > 0)) continue;
+    const auto f = static_cast<std::size_t>(b.face[k]);
+    if (f < seen.size()) seen[f] = 1;
+  }
 }
 
 void DepthRenderer::toDepthImage(const RenderBuffers& b, DepthImage& out) const {

@@ -23,7 +23,21 @@ struct RenderBuffers {
   std::vector<float> sigma_m;      // the axial sigma the model gave the pixel
   std::vector<std::int32_t> part;  // scene part hit where a return was measured, else -1
   std::vector<std::int32_t> face;  // face of that part, else -1
+  /// 1 where the flying-pixel effect replaced the return by a mix of two
+  /// surfaces' depths: such a pixel reports a depth that lies on neither
+  /// surface, so it measured none of them (part and face still name what
+  /// its ray hit).
+  std::vector<std::uint8_t> mixed;
 };
+
+/// Sets seen[f] = 1 for every face f of scene part `part` that a pixel of
+/// `buffers` measured cleanly: its ray hit the face, the sensor returned a
+/// depth for it (not dropped beyond the grazing angle or for a weak return)
+/// and that depth was not a flying-pixel mix. This is the simulator's rule
+/// for which faces of the subject a Kinect v2 measured (docs/simulator.md,
+/// "What the ground truth counts as seen"). `seen` must have one entry per
+/// face of the part (faces beyond its size are ignored).
+void markCleanlySeenFaces(const RenderBuffers& buffers, int part, std::vector<std::uint8_t>& seen);
 
 class DepthRenderer {
  public:

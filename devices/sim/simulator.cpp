@@ -193,8 +193,7 @@ SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::fi
       const int index = writer.addFrame(t, slot.depth);
       writer.addGroundTruthPose(index, sim.cameraPose(t));
       const RenderBuffers& b = slot.buffers;
-      for (std::size_t k = 0; k < b.part.size(); ++k)
-        if (b.part[k] == 0 && b.face[k] >= 0) seen[static_cast<std::size_t>(b.face[k])] = 1;
+      markCleanlySeenFaces(b, 0, seen);
       progress.report(static_cast<double>(i + 1) / n, "simulate");
     } catch (...) {
       // Never leave the renderer writing into a slot that is going away.
@@ -239,7 +238,9 @@ SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::fi
     }
     visible.faces.push_back(face);
   }
-  wo.comment = "headscan simulator: subject faces seen by at least one frame, world frame, metres";
+  wo.comment =
+      "headscan simulator: subject faces measured cleanly (a return, not a flying-pixel mix) in at "
+      "least one frame, world frame, metres";
   writeMesh(gt / "visible.ply", visible, wo);
   writer.close();
 

@@ -140,8 +140,8 @@ struct SimulationSummary {
 
 /// Records the run as a session in `dir` (which must not exist or be
 /// empty): frames, IMU, odometry, ground-truth poses, groundtruth/subject.ply
-/// and groundtruth/visible.ply (the subject's faces that gave at least one
-/// return in a kept frame). @throws InputError, Cancelled.
+/// and groundtruth/visible.ply (the subject's faces that a kept frame
+/// measured cleanly: markCleanlySeenFaces). @throws InputError, Cancelled.
 SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::filesystem::path& dir,
                                         const Progress& progress = Progress());
 

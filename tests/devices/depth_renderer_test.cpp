@@ -355,3 +355,62 @@ TEST(DepthRenderer, SameSeedSameFrameDifferentSeedDifferent) {
 
 }  // namespace
 }  // namespace headscan::sim
+
+// The ground truth's "seen" rule (markCleanlySeenFaces): a face counts only
+// where the sensor returned a clean depth for it.
+namespace headscan::sim {
+namespace {
+
+std::vector<std::uint8_t> seenFaces(const DepthRenderer& r, std::size_t faces) {
+  RenderBuffers b;
+  r.render(Pose::Identity(), 4, 0, b);
+  std::vector<std::uint8_t> seen(faces, 0);
+  markCleanlySeenFaces(b, 0, seen);
+  return seen;
+}
+
+TEST(SeenRule, AFaceSeenHeadOnCountsOneBeyondTheGrazingAngleDoesNot) {
+  const CameraIntrinsics K = CameraIntrinsics::kinectV2();
+  KinectNoiseParams n = KinectNoiseParams::kinect2();
+  n.lateral = false;  // the faces' pixels stay where the geometry puts them
+  for (auto [deg, expectSeen] :
+       {std::pair{0.0, true}, std::pair{60.0, true}, std::pair{80.0, false}}) {
+    // 10 cm across at 1.5 m: every ray meets it within 2 degrees of the tilt.
+    const TriangleMesh plane = tiltedPlane(1.5, deg * kPi / 180, 0.05);
+    const DepthRenderer r(sceneOf({plane}), K, n);
+    const auto seen = seenFaces(r, plane.faces.size());
+    for (std::size_t f = 0; f < seen.size(); ++f)
+      EXPECT_EQ(seen[f] != 0, expectSeen) << deg << " deg, face " << f;
+  }
+}
+
+TEST(SeenRule, AFaceHitOnlyByFlyingPixelsIsNotSeen) {
+  const CameraIntrinsics K = CameraIntrinsics::kinectV2();
+  // A board at 0.9 m whose right edge runs through pixel column 254, with a
+  // wall at 2 m behind. The board's last 1.5 mm is a face of its own: only
+  // column 254 hits it, and every pixel of that column has the wall as its
+  // right neighbour, 1.1 m away: with flying pixels certain there, the strip
+  // is hit only by mixed pixels, which measure neither surface.
+  const double z = 0.9;
+  const double xe = z * (254 - K.cx) / K.fx;  // column 254's ray on the board
+  TriangleMesh board =
+      makeQuad({-1.0, -1.0, z}, {0, 2.0, 0}, {xe - 0.001 + 1.0, 0, 0});        // faces 0, 1
+  board.append(makeQuad({xe - 0.001, -1.0, z}, {0, 2.0, 0}, {0.0015, 0, 0}));  // faces 2, 3
+  const TriangleMesh wall = makeQuad({-5, -5, 2.0}, {10, 0, 0}, {0, 10, 0});
+  KinectNoiseParams n = KinectNoiseParams::off();
+  n.flying_pixels = true;
+  n.flying_probability = 1.0;
+  const DepthRenderer mixing(sceneOf({board, wall}), K, n);
+  auto seen = seenFaces(mixing, board.faces.size());
+  EXPECT_TRUE(seen[0] || seen[1]) << "the board itself is seen";
+  EXPECT_FALSE(seen[2] || seen[3]) << "the strip was hit by mixed pixels only";
+  // The same strip without the mixing is seen: what the rule leaves out is
+  // the mix, not the edge.
+  n.flying_pixels = false;
+  const DepthRenderer clean(sceneOf({board, wall}), K, n);
+  seen = seenFaces(clean, board.faces.size());
+  EXPECT_TRUE(seen[2] || seen[3]);
+}
+
+}  // namespace
+}  // namespace headscan::sim
