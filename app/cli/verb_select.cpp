@@ -139,6 +139,7 @@ class SelectVerb : public Verb {
                                    {"faces", rep.faces_kept},
                                    {"faces_in_prism", rep.faces_in_prism},
                                    {"components_in_prism", rep.components_in_prism},
+                                   {"fragments_kept", rep.fragments_kept},
                                    {"area_m2", rep.area_kept},
                                    {"frame", world_ ? "world" : "plane"}};
     bool recorded = false;

@@ -21,8 +21,9 @@
 // the score counts selected area on it as the person's ("person" column),
 // not as other, and aligns onto subject and person together
 // (selection_score.h). --dump yes writes the failed samples (visible ones
-// not kept, selected ones that are other) as x y z lines, missed.xyz and
-// other.xyz, into each case's folder.
+// not kept, selected ones that are other, visible ones that the whole
+// reconstruction misses too) as x y z lines, missed.xyz, other.xyz and
+// unreconstructed.xyz, into each case's folder.
 //
 // The cut: table, the subject's lowest point (the table top) + 15 mm
 // clearance + the tolerance; seated, its highest point (the crown) - 0.30 m
@@ -216,7 +217,8 @@ int main(int argc, char** argv) {
         if (dump) {
           // x y z per line, the simulator's world, metres: where it fails.
           for (const auto& [name, pts] :
-               {std::pair{"missed", &s.missed_samples}, std::pair{"other", &s.other_samples}}) {
+               {std::pair{"missed", &s.missed_samples}, std::pair{"other", &s.other_samples},
+                std::pair{"unreconstructed", &s.unreconstructed_samples}}) {
             std::ofstream out(dir / (std::string(name) + tag + ".xyz"));
             for (const Vec3d& p : *pts)
               out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';

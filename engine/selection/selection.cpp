@@ -6,7 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <unordered_map>
 
 #include "engine/core/error.h"
 #include "engine/selection/selection_internal.h"
@@ -99,7 +101,9 @@ nlohmann::json SelectionParams::toJson() const {
           {"loop_inset_m", loop_inset_m},
           {"fit_crown_normal", fit_crown_normal},
           {"keep_subject_component", keep_subject_component},
-          {"min_component_fraction", min_component_fraction}};
+          {"min_component_fraction", min_component_fraction},
+          {"fragment_gap_m", fragment_gap_m},
+          {"max_fragment_fraction", max_fragment_fraction}};
 }
 
 SelectionParams SelectionParams::fromJson(const nlohmann::json& j, const std::string& source) {
@@ -125,6 +129,8 @@ SelectionParams SelectionParams::fromJson(const nlohmann::json& j, const std::st
   readField(j, "fit_crown_normal", p.fit_crown_normal, source);
   readField(j, "keep_subject_component", p.keep_subject_component, source);
   readField(j, "min_component_fraction", p.min_component_fraction, source);
+  readField(j, "fragment_gap_m", p.fragment_gap_m, source);
+  readField(j, "max_fragment_fraction", p.max_fragment_fraction, source);
   if (const std::string why = p.validate(); !why.empty()) throw inputError(source, why);
   return p;
 }
@@ -155,6 +161,10 @@ std::string SelectionParams::validate() const {
   if (!std::isfinite(loop_inset_m)) return "loop_inset_m must be finite";
   if (!(min_component_fraction >= 0 && min_component_fraction < 1))
     return "min_component_fraction must be in [0, 1)";
+  if (!(std::isfinite(fragment_gap_m) && fragment_gap_m >= 0 && fragment_gap_m <= 0.1))
+    return "fragment_gap_m must be in [0, 0.1] m";
+  if (!(max_fragment_fraction >= 0 && max_fragment_fraction <= 1))
+    return "max_fragment_fraction must be in [0, 1]";
   return {};
 }
 
@@ -635,6 +645,70 @@ TriangleMesh cropMesh(const TriangleMesh& mesh, const Selection& selection,
         keepComp[c] = static_cast<long>(c) == best;
       else
         keepComp[c] = comps[c].area >= params.min_component_fraction * comps[best].area;
+    }
+    if (params.keep_subject_component && params.fragment_gap_m > 0 && comps.size() > 1 &&
+        best >= 0) {
+      // The subject's fragments (see fragment_gap_m): its vertices hashed in
+      // cells of the gap, so a fragment's vertex looks at 27 cells only.
+      const double gap = params.fragment_gap_m, gap2 = gap * gap;
+      const auto cellOf = [gap](const Eigen::Vector3d& p) {
+        return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / gap)),
+                               static_cast<int>(std::floor(p.y() / gap)),
+                               static_cast<int>(std::floor(p.z() / gap)));
+      };
+      // 21 bits a coordinate: cells of >= 1 mm over +-1 km.
+      const auto key = [](const Eigen::Vector3i& c) {
+        const auto u = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFF; };
+        return (u(c.x()) << 42) | (u(c.y()) << 21) | u(c.z());
+      };
+      std::vector<char> candidate(comps.size(), 0);
+      AxisBox reach = comps[best].box;
+      reach.min -= Eigen::Vector3d::Constant(gap);
+      reach.max += Eigen::Vector3d::Constant(gap);
+      bool any = false;
+      for (std::size_t c = 0; c < comps.size(); ++c) {
+        const AxisBox& b = comps[c].box;
+        candidate[c] = static_cast<long>(c) != best &&
+                       comps[c].area <= params.max_fragment_fraction * comps[best].area &&
+                       (b.min.array() <= reach.max.array()).all() &&
+                       (b.max.array() >= reach.min.array()).all();
+        any = any || candidate[c];
+      }
+      if (any) {
+        std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+        std::vector<char> hashed(nv, 0);
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+          if (faceComp[i] != best) continue;
+          for (int k = 0; k < 3; ++k) {
+            const std::size_t v = static_cast<std::size_t>(mesh.faces[faces[i]][k]);
+            if (!hashed[v]) {
+              hashed[v] = 1;
+              grid[key(cellOf(local[v]))].push_back(v);
+            }
+          }
+        }
+        const auto nearSubject = [&](const Eigen::Vector3d& p) {
+          const Eigen::Vector3i c = cellOf(p);
+          for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dz = -1; dz <= 1; ++dz) {
+                const auto it = grid.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+                if (it == grid.end()) continue;
+                for (std::size_t v : it->second)
+                  if ((local[v] - p).squaredNorm() <= gap2) return true;
+              }
+          return false;
+        };
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+          const long c = faceComp[i];
+          if (!candidate[c] || keepComp[c]) continue;
+          for (int k = 0; k < 3 && !keepComp[c]; ++k)
+            if (nearSubject(local[mesh.faces[faces[i]][k]])) {
+              keepComp[c] = 1;
+              ++rep.fragments_kept;
+            }
+        }
+      }
     }
   }
 

@@ -110,6 +110,18 @@ struct SelectionParams {
   /// Components smaller than this fraction of the subject's area are dropped
   /// even when `keep_subject_component` is false.
   double min_component_fraction = 0.0;
+  /// With `keep_subject_component`: the subject's fragments are kept too,
+  /// components that come within this distance of the subject's component
+  /// and are each at most `max_fragment_fraction` of its area. Surface seen
+  /// only at grazing incidence (the top of a head above the camera loop)
+  /// comes out of the TSDF as specks a few voxels across, separate from the
+  /// head: measured on a 300-frame seated nefertiti at 2 mm, 0.65 % of the
+  /// visible area above the cut lay in 280 such specks at the cap's top,
+  /// all within 1 cm of the head. 0 keeps the subject's component alone.
+  double fragment_gap_m = 0.01;
+  /// See `fragment_gap_m`: a larger separate component near the subject
+  /// (a chair's back, a table edge) is not the subject's.
+  double max_fragment_fraction = 0.02;
 
   nlohmann::json toJson() const;
   /// Missing fields keep their defaults. @throws InputError naming `source`
@@ -213,14 +225,15 @@ struct CropReport {
   std::size_t faces_in_prism = 0;  // faces with all three vertices inside
   std::size_t faces_kept = 0;      // after the component step
   std::size_t components_in_prism = 0;
-  double area_kept = 0.0;  // mesh units squared
+  std::size_t fragments_kept = 0;  // components kept beside the subject's (fragment_gap_m)
+  double area_kept = 0.0;          // mesh units squared
 };
 
 /// Applies a selection to a mesh: keeps the faces whose three vertices lie in
 /// the prism, then (params.keep_subject_component) the connected component
-/// holding the subject. The result is in the world frame unless
-/// `to_plane_frame`, in which case it is in the plane frame (z up, plane at
-/// z = 0). Unused vertices are dropped; attributes kept.
+/// holding the subject and its small fragments near it (fragment_gap_m). The result is in the world
+/// frame unless `to_plane_frame`, in which case it is in the plane frame (z up, plane at z = 0).
+/// Unused vertices are dropped; attributes kept.
 /// @throws InputError when the selection is invalid or nothing is left.
 TriangleMesh cropMesh(const TriangleMesh& mesh, const Selection& selection,
                       const SelectionParams& params = {}, bool to_plane_frame = false,

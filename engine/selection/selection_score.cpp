@@ -128,6 +128,10 @@ SelectionScore scoreSelection(const TriangleMesh& selected, const TriangleMesh& 
   if (reconstruction) {
     const compare::TriangleIndex recIndex(rec, "reconstruction");
     s.visible_reconstructed = coveredFraction(vis, recIndex, params.tolerance_m, progress);
+    if (params.keep_failed_samples)
+      for (const Vec3d& p : vis)
+        if (recIndex.closest(p, params.tolerance_m).face < 0)
+          s.unreconstructed_samples.push_back(p);
   }
   progress.report(0.8, "score: other");
   const std::vector<Vec3d> own = areaSamples(sel, params.samples, progress);

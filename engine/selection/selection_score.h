@@ -66,8 +66,11 @@ struct SelectionScore {
   double align_shift_m = 0.0;
   double align_angle_deg = 0.0;
   double align_rms_m = 0.0;
-  /// With keep_failed_samples (world frame, the simulator's).
-  std::vector<Vec3d> missed_samples, other_samples;
+  /// With keep_failed_samples (world frame, the simulator's): the visible
+  /// samples not kept, the selected samples that are other, and the visible
+  /// samples that the whole reconstruction misses too (with a
+  /// reconstruction given): those no selection could have kept.
+  std::vector<Vec3d> missed_samples, other_samples, unreconstructed_samples;
 };
 
 /// Scores `selected` (world frame, the reconstruction's) against the

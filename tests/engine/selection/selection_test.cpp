@@ -197,6 +197,56 @@ TEST(SelectionValue, ParamsJsonAndRecordHistory) {
   EXPECT_DOUBLE_EQ(Selection::fromJson(r2["selection"], "t").top_m, 2.0);
 }
 
+TEST(SelectionCrop, KeepsTheSubjectsSpecksNearItButNotLargerOrFartherPieces) {
+  // The subject's top, a 0.2 m square at z = 0.2 (one welded component),
+  // and above it the kind of specks a TSDF leaves of surface seen only at
+  // grazing incidence: four 6 mm squares 5 mm over it, one 3 cm over it
+  // (beyond fragment_gap_m); beside it, 5 mm off its edge, a 3 cm square
+  // (2.25 % of its area: a chair's back, not a speck).
+  TriangleMesh m = test::gridQuad({-0.1, -0.1, 0.2}, {0.2, 0, 0}, {0, 0.2, 0}, 0.005);
+  const std::size_t subjectFaces = m.faces.size();
+  const auto speck = [](double x, double y, double z) {
+    return test::gridQuad({x, y, z}, {0.006, 0, 0}, {0, 0.006, 0}, 0.003);
+  };
+  std::size_t nearFaces = 0;
+  for (const auto& [x, y] : {std::pair{-0.05, -0.05}, {0.03, -0.04}, {-0.02, 0.04}, {0.06, 0.06}}) {
+    const TriangleMesh sp = speck(x, y, 0.205);
+    nearFaces += sp.faces.size();
+    m.append(sp);
+  }
+  m.append(speck(0.0, 0.0, 0.23));
+  const TriangleMesh wall =
+      test::gridQuad({0.105, -0.015, 0.17}, {0, 0.03, 0}, {0, 0, 0.03}, 0.005);
+  const std::size_t wallFaces = wall.faces.size();
+  m.append(wall);
+
+  Selection sel;
+  sel.polygon = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  sel.bottom_m = 0.0;
+  sel.top_m = 0.5;
+  SelectionParams params;
+  CropReport rep;
+  const TriangleMesh out = cropMesh(m, sel, params, false, &rep);
+  EXPECT_EQ(rep.components_in_prism, 7u);
+  EXPECT_EQ(rep.fragments_kept, 4u);
+  EXPECT_EQ(out.faces.size(), subjectFaces + nearFaces);
+  EXPECT_LT(out.bounds().max.z(), 0.22);   // not the far speck
+  EXPECT_LT(out.bounds().max.x(), 0.101);  // not the square beside it
+
+  // A larger fragment allowance takes the square in; no gap, the top alone.
+  params.max_fragment_fraction = 0.05;
+  EXPECT_EQ(cropMesh(m, sel, params).faces.size(), subjectFaces + nearFaces + wallFaces);
+  params.fragment_gap_m = 0;
+  EXPECT_EQ(cropMesh(m, sel, params, false, &rep).faces.size(), subjectFaces);
+  EXPECT_EQ(rep.fragments_kept, 0u);
+
+  EXPECT_THROW(SelectionParams::fromJson({{"fragment_gap_m", -0.01}}, "t"), InputError);
+  EXPECT_THROW(SelectionParams::fromJson({{"max_fragment_fraction", 2}}, "t"), InputError);
+  SelectionParams q;
+  q.fragment_gap_m = 0.004;
+  EXPECT_DOUBLE_EQ(SelectionParams::fromJson(q.toJson(), "t").fragment_gap_m, 0.004);
+}
+
 TEST(SelectionRealData, KinectTabletopExtractsTheMilkCarton) {
   const auto dir = test::dataDir() / "pointclouds" / "pcl_test";
   const PointCloud scene = readPointCloud(dir / "milk_cartoon_all_small_clorox.pcd");
