@@ -20,11 +20,17 @@ QString Log::format(const Entry& e) {
       break;
   }
   //: A log line: time, level, message ("14:02:11 info: Saved bust").
-  return tr("%1 %2: %3").arg(e.time.toString(QStringLiteral("HH:mm:ss")), tag, e.text);
+  return tr("%1 %2: %3").arg(e.time.toString(QStringLiteral("HH:mm:ss")), tag, e.message());
 }
 
 void Log::add(Level level, const QString& text) {
-  entries_.append({level, QTime::currentTime(), text});
+  entries_.append({level, QTime::currentTime(), text, {}});
+  emit added(level, format(entries_.last()));
+}
+
+void Log::add(Level level, LogText text) {
+  const QString now = text ? text() : QString();
+  entries_.append({level, QTime::currentTime(), now, std::move(text)});
   emit added(level, format(entries_.last()));
 }
 

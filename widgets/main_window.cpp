@@ -14,6 +14,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHeaderView>
+#include <QHelpEvent>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
@@ -24,12 +25,15 @@
 #include <QPushButton>
 #include <QStatusBar>
 #include <QStyle>
+#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QToolBar>
+#include <QToolTip>
 #include <QUndoStack>
 #include <QUndoView>
 #include <QVBoxLayout>
 #include <QWizard>
+#include <algorithm>
 
 #include "engine/core/error.h"
 #include "widgets/document.h"
@@ -55,6 +59,39 @@ static void initStudioResources() {
 }
 
 namespace headscan::studio {
+
+namespace {
+/// History entries as wide as the dock at most: a long one ("Ajouter le
+/// calque « Buste procédural »") is elided at the right edge, with the whole
+/// text as its tooltip, instead of widening the list under a horizontal
+/// scroll bar.
+class ElidingDelegate : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+
+  QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+    QSize hint = QStyledItemDelegate::sizeHint(option, index);
+    if (const auto* view = qobject_cast<const QAbstractItemView*>(option.widget))
+      hint.setWidth(std::min(hint.width(), std::max(1, view->viewport()->width())));
+    return hint;
+  }
+
+  bool helpEvent(QHelpEvent* event, QAbstractItemView* view, const QStyleOptionViewItem& option,
+                 const QModelIndex& index) override {
+    if (event->type() != QEvent::ToolTip)
+      return QStyledItemDelegate::helpEvent(event, view, option, index);
+    const QString text = index.data(Qt::DisplayRole).toString();
+    QStyleOptionViewItem full = option;
+    initStyleOption(&full, index);
+    const int needed = QStyledItemDelegate::sizeHint(full, index).width();
+    if (needed > option.rect.width())
+      QToolTip::showText(event->globalPos(), text, view);
+    else
+      QToolTip::hideText();
+    return true;
+  }
+};
+}  // namespace
 
 MainWindow::MainWindow(std::unique_ptr<StudioSettings> settings, QWidget* parent)
     : QMainWindow(parent),
@@ -84,6 +121,11 @@ MainWindow::MainWindow(std::unique_ptr<StudioSettings> settings, QWidget* parent
   addDockWidget(Qt::LeftDockWidgetArea, properties_dock_);
 
   history_ = new QUndoView(doc_->undoStack(), this);
+  history_->setObjectName(QStringLiteral("history"));
+  history_->setItemDelegate(new ElidingDelegate(history_));
+  history_->setTextElideMode(Qt::ElideRight);
+  history_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  history_->setResizeMode(QListView::Adjust);
   history_dock_ = new QDockWidget(this);
   history_dock_->setObjectName(QStringLiteral("historyDock"));
   history_dock_->setWidget(history_);
@@ -101,6 +143,10 @@ MainWindow::MainWindow(std::unique_ptr<StudioSettings> settings, QWidget* parent
   status_ = new TaskStatus(tasks_, this);
   hint_ = new QLabel(this);
   statusBar()->addWidget(hint_, 1);
+  measure_status_ = new QLabel(this);
+  measure_status_->setObjectName(QStringLiteral("measureStatus"));
+  measure_status_->hide();
+  statusBar()->addPermanentWidget(measure_status_);
   statusBar()->addPermanentWidget(status_);
 
   createActions();
@@ -119,34 +165,44 @@ MainWindow::MainWindow(std::unique_ptr<StudioSettings> settings, QWidget* parent
   });
   connect(doc_, &Document::layerInserted, this, &MainWindow::updateActions);
   connect(doc_, &Document::layerRemoved, this, &MainWindow::updateActions);
-  connect(tasks_, &TaskRunner::started, this, [this](const QString& t) {
-    log_->info(tr("Started: %1").arg(t));
+  // The log lines name the task by its title function: they follow the language.
+  connect(tasks_, &TaskRunner::started, this, [this](const QString&) {
+    log_->info([t = tasks_->titleText()] { return tr("Started: %1").arg(t()); });
     updateActions();
   });
-  connect(tasks_, &TaskRunner::succeeded, this,
-          [this](const QString& t) { log_->info(tr("Done: %1").arg(t)); });
-  connect(tasks_, &TaskRunner::cancelled, this, [this](const QString& t) {
-    log_->warning(tr("Cancelled: %1 (the document is unchanged)").arg(t));
+  connect(tasks_, &TaskRunner::succeeded, this, [this](const QString&) {
+    log_->info([t = tasks_->titleText()] { return tr("Done: %1").arg(t()); });
+  });
+  connect(tasks_, &TaskRunner::cancelled, this, [this](const QString&) {
+    log_->warning([t = tasks_->titleText()] {
+      return tr("Cancelled: %1 (the document is unchanged)").arg(t());
+    });
   });
   connect(tasks_, &TaskRunner::failed, this, [this](const QString& t, const QString& message) {
-    log_->error(tr("%1 failed: %2").arg(t, message));
+    // The message is the engine's (English); the rest is translated.
+    log_->error(
+        [tt = tasks_->titleText(), message] { return tr("%1 failed: %2").arg(tt(), message); });
     statusBar()->showMessage(tr("%1 failed: %2").arg(t, message), 8000);
   });
   connect(tasks_, &TaskRunner::finished, this, [this] {
     updateActions();
     if (!pending_.isEmpty()) openPath(pending_.takeFirst());
   });
-  connect(view_, &View3D::measured, this, [this](double, const QString& text) {
-    log_->info(text);
-    statusBar()->showMessage(text, 10000);
+  // The status bar shows the view's measurement while it lasts: it goes
+  // with the measured layer (removed, undone) and follows the language.
+  connect(view_, &View3D::measurementChanged, this, &MainWindow::updateMeasureStatus);
+  connect(view_, &View3D::measured, this, [this](double d, const QString&) {
+    log_->info([d, units = view_->units()] { return View3D::distanceText(d, units); });
   });
 
   resize(1600, 960);
   restoreGeometry(settings_->raw().value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(settings_->raw().value(QStringLiteral("window/state")).toByteArray());
-  log_->info(
-      tr("headscan studio ready. Open a mesh (Ctrl+O), drop files here, or build the procedural "
-         "bust (Ctrl+B)."));
+  log_->info([] {
+    return tr(
+        "headscan studio ready. Open a mesh (Ctrl+O), drop files here, or build the procedural "
+        "bust (Ctrl+B).");
+  });
 }
 
 MainWindow::~MainWindow() {
@@ -429,6 +485,7 @@ void MainWindow::retranslate() {
   history_->setStack(nullptr);
   history_->setStack(doc_->undoStack());
   hint_->setText(tr("Left drag: orbit · middle drag: pan · wheel: zoom · M: measure"));
+  updateMeasureStatus();
 }
 
 void MainWindow::retranslateUndo() {
@@ -441,6 +498,12 @@ void MainWindow::retranslateUndo() {
   r->setToolTip(tr("Redo (Ctrl+Shift+Z)"));
 }
 
+void MainWindow::updateMeasureStatus() {
+  const QString text = view_->measurementText();
+  measure_status_->setText(text);
+  measure_status_->setVisible(!text.isEmpty());
+}
+
 void MainWindow::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
   QMainWindow::changeEvent(event);
@@ -448,13 +511,14 @@ void MainWindow::changeEvent(QEvent* event) {
 
 void MainWindow::setLanguage(const QString& code) {
   if (!installLanguage(code)) {
-    log_->warning(tr("No translation found for %1.").arg(languageName(code)));
+    log_->warning([code] { return tr("No translation found for %1.").arg(languageName(code)); });
     return;
   }
   settings_->setLanguage(code);
   retranslate();  // now, not when the posted LanguageChange arrives
   if (QAction* a = action(QStringLiteral("language-") + code)) a->setChecked(true);
-  log_->info(tr("Language: %1").arg(languageName(code)));
+  // The language named in the reader's language (a Chinese log says 法语, not Français).
+  log_->info([code] { return tr("Language: %1").arg(translatedLanguageName(code)); });
 }
 
 void MainWindow::updateRecentMenu() {
@@ -498,15 +562,17 @@ bool MainWindow::openPath(const QString& path) {
     updateRecentMenu();
     const QString dir = info.absoluteFilePath();
     return tasks_->run<Layer>(
-        tr("Opening session %1").arg(info.fileName()),
+        [name = info.fileName()] { return tr("Opening session %1").arg(name); },
         [dir](const Progress& p) { return loadSessionLayer(dir, p); },
         [this](Layer& layer) {
           doc_->undoStack()->push(new AddLayerCommand(doc_, layer));
-          log_->info(tr("Session %1 opened").arg(layer.source));
+          log_->info([source = layer.source] { return tr("Session %1 opened").arg(source); });
         });
   }
   if (!isReadable(path)) {
-    log_->error(tr("%1: not a format headscan reads (PLY, OBJ, STL, OFF, PCD)").arg(path));
+    log_->error([path] {
+      return tr("%1: not a format headscan reads (PLY, OBJ, STL, OFF, PCD)").arg(path);
+    });
     return false;
   }
   settings_->setLastFolder(QStringLiteral("open"), info.absolutePath());
@@ -514,7 +580,7 @@ bool MainWindow::openPath(const QString& path) {
   updateRecentMenu();
   const QString file = info.absoluteFilePath();
   return tasks_->run<LoadedGeometry>(
-      tr("Opening %1").arg(info.fileName()),
+      [name = info.fileName()] { return tr("Opening %1").arg(name); },
       [file](const Progress& p) { return loadGeometry(file, p); },
       [this, file](LoadedGeometry& g) {
         Layer layer;
@@ -546,13 +612,13 @@ bool MainWindow::saveCurrentLayer(const QString& path) {
     return false;
   }
   settings_->setLastFolder(QStringLiteral("save"), QFileInfo(path).absolutePath());
-  log_->info(tr("Saved %1 to %2").arg(l->name, path));
+  log_->info([name = l->name, path] { return tr("Saved %1 to %2").arg(name, path); });
   return true;
 }
 
 bool MainWindow::addProceduralBust() {
   return tasks_->run<std::shared_ptr<TriangleMesh>>(
-      tr("Building the procedural bust"),
+      [] { return tr("Building the procedural bust"); },
       [](const Progress& p) {
         return std::make_shared<TriangleMesh>(makeProceduralBust(BustParams{}, p));
       },
@@ -571,18 +637,18 @@ bool MainWindow::saveScreenshot(const QString& path) {
   view_->render();
   const QImage image = view_->grabImage();
   if (image.isNull() || !image.save(path)) {
-    log_->error(tr("%1: the screenshot could not be written").arg(path));
+    log_->error([path] { return tr("%1: the screenshot could not be written").arg(path); });
     return false;
   }
   settings_->setLastFolder(QStringLiteral("screenshot"), QFileInfo(path).absolutePath());
-  log_->info(tr("Screenshot saved to %1").arg(path));
+  log_->info([path] { return tr("Screenshot saved to %1").arg(path); });
   return true;
 }
 
 QWizard* MainWindow::showWizard(const QString& name) {
   QWizard* w = createWizard(name, context(), this);
   if (!w) {
-    log_->warning(tr("There is no wizard named %1.").arg(name));
+    log_->warning([name] { return tr("There is no wizard named %1.").arg(name); });
     return nullptr;
   }
   w->setAttribute(Qt::WA_DeleteOnClose);

@@ -46,6 +46,8 @@ class MainWindow : public QMainWindow {
   StudioSettings* settings() const { return settings_.get(); }
   LayerPanel* layerPanel() const { return layers_; }
   PropertiesPanel* propertiesPanel() const { return properties_; }
+  /// The status bar's measurement ("Distance: 111,9 mm"; hidden without one).
+  QLabel* measureStatus() const { return measure_status_; }
   StudioContext context() const;
   /// The action named `name` (objectName), for tests and shortcuts.
   QAction* action(const QString& name) const;
@@ -77,6 +79,7 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void retranslate();
   void retranslateUndo();
+  void updateMeasureStatus();
   void updateRecentMenu();
   void updateActions();
   void chooseColour(int id);
@@ -112,8 +115,9 @@ class MainWindow : public QMainWindow {
   QMenu* help_menu_ = nullptr;
   QToolBar* toolbar_ = nullptr;
   QLabel* hint_ = nullptr;
-  QStringList pending_;  // paths to open after the running task
-  QString bust_name_;    // the bust layer's default name in the present language
+  QLabel* measure_status_ = nullptr;  // the view's measured distance, while it lasts
+  QStringList pending_;               // paths to open after the running task
+  QString bust_name_;                 // the bust layer's default name in the present language
 };
 
 }  // namespace headscan::studio

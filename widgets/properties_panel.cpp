@@ -13,11 +13,17 @@
 namespace headscan::studio {
 
 namespace {
-/// Lengths as people read them: millimetres for metre layers.
-QString length(double v, const QString& units) {
+
+/// A box's three sides with one unit: millimetres for metre layers.
+QString boxSize(const Vec3d& s, const QString& units) {
+  const QLocale locale;
   if (units == QLatin1String("m"))
-    return PropertiesPanel::tr("%1 mm").arg(QLocale().toString(v * 1000.0, 'f', 1));
-  return QStringLiteral("%1 %2").arg(QLocale().toString(v, 'g', 5), units);
+    return PropertiesPanel::tr("%1 × %2 × %3 mm")
+        .arg(locale.toString(s.x() * 1000.0, 'f', 1), locale.toString(s.y() * 1000.0, 'f', 1),
+             locale.toString(s.z() * 1000.0, 'f', 1));
+  return QStringLiteral("%1 × %2 × %3 %4")
+      .arg(locale.toString(s.x(), 'g', 5), locale.toString(s.y(), 'g', 5),
+           locale.toString(s.z(), 'g', 5), units);
 }
 }  // namespace
 
@@ -132,9 +138,9 @@ void PropertiesPanel::showLayer(int id) {
   }
   if (!box.empty()) {
     const Vec3d s = box.size();
-    setRow(QStringLiteral("size"), tr("Size (x × y × z)"),
-           QStringLiteral("%1 × %2 × %3")
-               .arg(length(s.x(), l->units), length(s.y(), l->units), length(s.z(), l->units)));
+    // One unit for the three sides ("200.0 × 50.0 × 100.0 mm"): short
+    // enough for the dock at 1280x800, where three units did not fit.
+    setRow(QStringLiteral("size"), tr("Size (x × y × z)"), boxSize(s, l->units));
   }
   if (const auto& c = l->comparison) {
     setRow(QStringLiteral("reference"), tr("Reference"), c->reference);

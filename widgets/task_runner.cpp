@@ -38,8 +38,12 @@ TaskRunner::~TaskRunner() {
 }
 
 bool TaskRunner::start(const QString& title, Work work) {
+  return start(TitleText([title] { return title; }), std::move(work));
+}
+
+bool TaskRunner::start(TitleText title, Work work) {
   if (busy()) return false;
-  title_ = title;
+  title_ = title ? std::move(title) : TitleText([] { return QString(); });
   QPointer<TaskRunner> self(this);
   // The post function needs the sink itself; it reaches it through a weak
   // holder so that the sink does not own itself.
@@ -76,7 +80,7 @@ bool TaskRunner::start(const QString& title, Work work) {
     }
     return std::function<void()>();
   }));
-  emit started(title);
+  emit started(this->title());
   emit progressChanged(0.0, QString());
   return true;
 }
@@ -89,7 +93,7 @@ void TaskRunner::onFinished() {
   auto apply = watcher_.result();
   const bool userCancelled = sink_ && sink_->cancelled();
   sink_.reset();
-  const QString title = title_;
+  const QString title = this->title();
   if (was_cancelled_->load() || (userCancelled && !apply)) {
     emit cancelled(title);
   } else if (!error_->empty()) {

@@ -51,21 +51,36 @@ class TaskRunner : public QObject {
   /// Cancels a running task and waits for it (its result is dropped).
   ~TaskRunner() override;
 
+  /// A title given as the function that writes it in the present language
+  /// (`[] { return tr("Building the bust"); }`), so that what the log and
+  /// the status bar say of the task follows a language change.
+  using TitleText = std::function<QString()>;
+
   /// Starts `work` unless a task is running (then returns false).
   bool start(const QString& title, Work work);
+  bool start(TitleText title, Work work);
 
   /// Typed form: `work` computes an R on the worker, `apply` takes it on the GUI thread.
   template <class R>
+  bool run(TitleText title, std::function<R(const Progress&)> work, std::function<void(R&)> apply) {
+    return start(std::move(title),
+                 [work = std::move(work), apply = std::move(apply)](const Progress& p) {
+                   auto result = std::make_shared<R>(work(p));
+                   return std::function<void()>([apply, result] { apply(*result); });
+                 });
+  }
+  template <class R>
   bool run(const QString& title, std::function<R(const Progress&)> work,
            std::function<void(R&)> apply) {
-    return start(title, [work = std::move(work), apply = std::move(apply)](const Progress& p) {
-      auto result = std::make_shared<R>(work(p));
-      return std::function<void()>([apply, result] { apply(*result); });
-    });
+    return run<R>(TitleText([title] { return title; }), std::move(work), std::move(apply));
   }
 
   bool busy() const { return sink_ != nullptr; }
-  QString title() const { return title_; }
+  /// The running (or last) task's title in the present language.
+  QString title() const { return title_ ? title_() : QString(); }
+  /// The running (or last) task's title as a function (valid in the
+  /// handlers of started, succeeded, cancelled and failed).
+  TitleText titleText() const { return title_; }
 
  public slots:
   /// Asks the running task to stop; it ends with `cancelled()`.
@@ -88,7 +103,7 @@ class TaskRunner : public QObject {
   std::shared_ptr<QtProgressSink> sink_;
   std::shared_ptr<std::string> error_;  // set by the worker on failure
   std::shared_ptr<std::atomic<bool>> was_cancelled_;
-  QString title_;
+  TitleText title_;
 };
 
 }  // namespace headscan::studio

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QLocale>
 #include <QTranslator>
 #include <cstring>
 #include <memory>
@@ -9,6 +10,7 @@
 namespace headscan::studio {
 
 namespace {
+bool installTranslation(const QString& code);
 /// lupdate (Qt 5.15) does not read C++17 nested namespace definitions, so
 /// the .ts files name the studio's classes without "headscan::studio::",
 /// while tr() asks with the full class name. This translator drops the
@@ -55,7 +57,36 @@ QString languageName(const QString& code) {
   return QStringLiteral("English");
 }
 
+QString translatedLanguageName(const QString& code) {
+  if (code == QLatin1String("fr")) return QCoreApplication::translate("Languages", "French");
+  if (code == QLatin1String("zh_CN"))
+    return QCoreApplication::translate("Languages", "Simplified Chinese");
+  return QCoreApplication::translate("Languages", "English");
+}
+
+namespace {
+/// Numbers written with QLocale() follow the language ("111,9 mm" in
+/// French); widgets built earlier keep theirs, the studio's texts that are
+/// rebuilt on a language change ask QLocale() again.
+void setDefaultLocale(const QString& code) {
+  if (code == QLatin1String("fr"))
+    QLocale::setDefault(QLocale(QLocale::French, QLocale::France));
+  else if (code == QLatin1String("zh_CN"))
+    QLocale::setDefault(
+        QLocale(QLocale::Chinese, QLocale::SimplifiedChineseScript, QLocale::China));
+  else
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+}
+}  // namespace
+
 bool installLanguage(const QString& code) {
+  const bool ok = installTranslation(code);
+  setDefaultLocale(current());
+  return ok;
+}
+
+namespace {
+bool installTranslation(const QString& code) {
   if (translator()) {
     QCoreApplication::removeTranslator(translator().get());
     translator().reset();
@@ -75,6 +106,7 @@ bool installLanguage(const QString& code) {
   }
   return english;
 }
+}  // namespace
 
 QString installedLanguage() {
   return current();

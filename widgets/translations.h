@@ -11,6 +11,9 @@ namespace headscan::studio {
 QStringList availableLanguages();
 /// The language's own name ("Français", "简体中文").
 QString languageName(const QString& code);
+/// The language's name in the present language ("French", "法语"), for
+/// sentences; languageName() is for the language menu.
+QString translatedLanguageName(const QString& code);
 /// Replaces the installed studio translation with `code`'s ("en" removes it).
 /// Returns false when its .qm file is not found (the UI stays in English).
 bool installLanguage(const QString& code);

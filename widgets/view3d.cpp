@@ -144,6 +144,10 @@ void setColour(vtkActor* actor, const QColor& c, double opacity = 1.0) {
 struct View3D::Impl {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
   vtkSmartPointer<vtkRenderer> renderer;
+  // Layer 1 of the window, on the same camera: what must never hide behind
+  // a surface (the measured segment and its ends) is drawn there, after the
+  // layers, on a cleared depth buffer.
+  vtkSmartPointer<vtkRenderer> front;
   vtkSmartPointer<vtkCellPicker> picker;
   vtkSmartPointer<vtkCallbackCommand> click;
   std::map<int, vtkSmartPointer<vtkActor>> layers;
@@ -197,6 +201,12 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
   impl_->renderer->SetBackground(0.20, 0.22, 0.26);
   impl_->renderer->SetBackground2(0.52, 0.56, 0.62);
   impl_->window->AddRenderer(impl_->renderer);
+  impl_->front = vtkSmartPointer<vtkRenderer>::New();
+  impl_->window->SetNumberOfLayers(2);
+  impl_->front->SetLayer(1);
+  impl_->front->SetActiveCamera(impl_->renderer->GetActiveCamera());
+  impl_->front->InteractiveOff();
+  impl_->window->AddRenderer(impl_->front);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   vtk_->interactor()->SetInteractorStyle(style);
   // Orbit, pan, dolly and wheel steps start and end an interaction on the
@@ -232,7 +242,8 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
       double p[3];
       self->impl_->picker->GetPickPosition(p);
       if (self->measuring_)
-        self->addMeasurePoint(Vec3d(p[0], p[1], p[2]));
+        self->addMeasurePoint(Vec3d(p[0], p[1], p[2]),
+                              self->layerOfActor(self->impl_->picker->GetActor()));
       else
         emit self->pointPicked(Vec3d(p[0], p[1], p[2]));
     }
@@ -295,6 +306,8 @@ void View3D::setDocument(Document* doc) {
     impl_->layers.clear();
     impl_->layer_geometry.clear();
   }
+  // Points measured on another document's layers mean nothing here.
+  if (!measure_points_.empty()) clearMeasurement();
   doc_ = doc;
   if (!doc) return;
   connect(doc, &Document::layerInserted, this, [this](int id, int) {
@@ -307,9 +320,18 @@ void View3D::setDocument(Document* doc) {
   });
   connect(doc, &Document::layerRemoved, this, [this](int id) {
     removeLayerActor(id);
+    clearMeasurementOn(id);
     render();
   });
   connect(doc, &Document::layerChanged, this, [this](int id, int) {
+    // New geometry (a crop, a scale) moves the surface under the points.
+    if (auto it = impl_->layer_geometry.find(id); it != impl_->layer_geometry.end()) {
+      const Layer* l = doc_->find(id);
+      const void* now = !l        ? nullptr
+                        : l->mesh ? static_cast<const void*>(l->mesh.get())
+                                  : static_cast<const void*>(l->cloud.get());
+      if (now != it->second) clearMeasurementOn(id);
+    }
     syncLayer(id);
     render();
   });
@@ -589,11 +611,27 @@ void View3D::setMarkers(const QString& key, const std::vector<Vec3d>& points,
   render();
 }
 
-void View3D::addMeasurePoint(const Vec3d& p) {
-  if (measure_points_.size() >= 2) measure_points_.clear();
+int View3D::layerOfActor(const void* actor) const {
+  if (!actor) return 0;
+  for (const auto& [id, a] : impl_->layers)
+    if (a.GetPointer() == actor) return id;
+  return 0;
+}
+
+void View3D::clearMeasurementOn(int layer) {
+  if (std::find(measure_layers_.begin(), measure_layers_.end(), layer) != measure_layers_.end())
+    clearMeasurement();
+}
+
+void View3D::addMeasurePoint(const Vec3d& p, int layer) {
+  if (measure_points_.size() >= 2) {
+    measure_points_.clear();
+    measure_layers_.clear();
+  }
   measure_points_.push_back(p);
+  measure_layers_.push_back(layer);
   emit pointPicked(p);
-  if (impl_->measure_actor) impl_->renderer->RemoveActor(impl_->measure_actor);
+  if (impl_->measure_actor) impl_->front->RemoveActor(impl_->measure_actor);
   std::vector<Vec3f> pts;
   std::vector<vtkIdType> verts, line;
   for (const auto& q : measure_points_) {
@@ -610,18 +648,34 @@ void View3D::addMeasurePoint(const Vec3d& p) {
   impl_->measure_actor->GetProperty()->SetRenderPointsAsSpheres(true);
   impl_->measure_actor->GetProperty()->SetLineWidth(3);
   impl_->measure_actor->GetProperty()->LightingOff();
-  impl_->renderer->AddActor(impl_->measure_actor);
+  impl_->front->AddActor(impl_->measure_actor);
   updateMeasureLabel();
   if (auto d = measuredDistance()) emit measured(*d, measure_label_->text());
+  emit measurementChanged();
   render();
 }
 
 void View3D::clearMeasurement() {
+  const bool had = !measure_points_.empty();
   measure_points_.clear();
-  if (impl_->measure_actor) impl_->renderer->RemoveActor(impl_->measure_actor);
+  measure_layers_.clear();
+  if (impl_->measure_actor) impl_->front->RemoveActor(impl_->measure_actor);
   impl_->measure_actor = nullptr;
   updateMeasureLabel();
+  if (had) emit measurementChanged();
   render();
+}
+
+QString View3D::distanceText(double d, const QString& units) {
+  // Metres inside, millimetres for people (0.02 m shows as 20.0 mm).
+  if (units == QLatin1String("m"))
+    return tr("Distance: %1 mm").arg(QLocale().toString(d * 1000.0, 'f', 1));
+  return tr("Distance: %1 %2").arg(QLocale().toString(d, 'g', 5), units);
+}
+
+QString View3D::measurementText() const {
+  const auto d = measuredDistance();
+  return d ? distanceText(*d, units_) : QString();
 }
 
 std::optional<double> View3D::measuredDistance() const {
@@ -636,12 +690,7 @@ void View3D::updateMeasureLabel() {
   } else if (measure_points_.size() == 1) {
     measure_label_->setText(tr("Click the second point"));
   } else {
-    const double d = *measuredDistance();
-    // Metres inside, millimetres for people (0.02 m shows as 20.0 mm).
-    if (units_ == QLatin1String("m"))
-      measure_label_->setText(tr("Distance: %1 mm").arg(QLocale().toString(d * 1000.0, 'f', 1)));
-    else
-      measure_label_->setText(tr("Distance: %1 %2").arg(QLocale().toString(d, 'g', 5), units_));
+    measure_label_->setText(measurementText());
   }
   measure_label_->adjustSize();
   if (measuring_ || !measure_points_.empty()) measure_label_->show();

@@ -68,12 +68,25 @@ class View3D : public QWidget {
   /// Small markers at `points` (picked pairs), numbered by order.
   void setMarkers(const QString& key, const std::vector<Vec3d>& points, const QColor& colour);
   /// Adds a measurement point as a click would (tests, and picked points).
-  void addMeasurePoint(const Vec3d& p);
+  /// `layer`: the document layer the point lies on (0: none); a measurement
+  /// is cleared when a layer it lies on leaves the document (removed, undo
+  /// of its addition, another document) or gets new geometry.
+  void addMeasurePoint(const Vec3d& p, int layer = 0);
   void clearMeasurement();
   /// The last measured distance in the shown units, when two points are set.
   std::optional<double> measuredDistance() const;
+  /// "Distance: 111.9 mm" in the present language (QLocale decimals), or
+  /// an empty string without a measured distance.
+  QString measurementText() const;
+  /// The layers the present measurement's points lie on (tests).
+  std::vector<int> measuredLayers() const { return measure_layers_; }
   /// The unit label of measurements ("m", "mm"); the view shows millimetres for "m".
   void setUnits(const QString& units) { units_ = units; }
+  QString units() const { return units_; }
+  /// A distance `d` in `units` as the view writes it: "Distance: 111.9 mm"
+  /// for metres (one decimal), "Distance: 3.25 <units>" otherwise, in the
+  /// present language and locale.
+  static QString distanceText(double d, const QString& units);
 
   /// Picks the surface under widget pixel (x, y); nullopt when nothing is hit.
   std::optional<Vec3d> pick(int x, int y);
@@ -115,6 +128,8 @@ class View3D : public QWidget {
 
  signals:
   void measured(double distance, const QString& text);
+  /// The measurement got a point or was cleared (measurementText() changed).
+  void measurementChanged();
   void pointPicked(const Vec3d& p);
   /// After every frame VTK drew (paint, interaction or render()), with the
   /// time the render took; start-up timing and the frame-time bench use it.
@@ -130,6 +145,8 @@ class View3D : public QWidget {
   void syncLayer(int id);
   void removeLayerActor(int id);
   void updateMeasureLabel();
+  int layerOfActor(const void* actor) const;
+  void clearMeasurementOn(int layer);
   void requestProxy(int id, std::shared_ptr<const TriangleMesh> mesh, bool vertex_colours);
 
   std::unique_ptr<Impl> impl_;
@@ -144,6 +161,7 @@ class View3D : public QWidget {
   bool render_pending_ = false;
   QString units_ = QStringLiteral("m");
   std::vector<Vec3d> measure_points_;
+  std::vector<int> measure_layers_;  // the layer of each point (0: none)
 };
 
 }  // namespace headscan::studio

@@ -279,10 +279,79 @@ class MainWindowTest : public QObject {
     QCOMPARE(label->text(), View3D::tr("Distance: %1 mm")
                                 .arg(QLocale().toString(*v->measuredDistance() * 1000.0, 'f', 1)));
     QVERIFY(label->text().contains(QStringLiteral("111.")));
+    // The status bar shows the same reading, both points are on the layer.
+    QLabel* status = w_->measureStatus();
+    QVERIFY(status->isVisible());
+    QCOMPARE(status->text(), label->text());
+    const int steps_id = doc()->at(doc()->count() - 1).id;
+    QCOMPARE(v->measuredLayers(), (std::vector<int>{steps_id, steps_id}));
+    // One unit for the three sides, nothing lost at the end.
+    QCOMPARE(w_->propertiesPanel()->value(QStringLiteral("size")),
+             QStringLiteral("200.0 × 50.0 × 100.0 mm"));
+
+    // The segment is drawn over the surfaces: at three quarters of the way
+    // from a to b it runs behind the nearer square, and its pixels there are
+    // still the measurement's yellow (255, 210, 40), as at both ends.
+    const QImage frame = v->grabImage();
+    auto yellowNear = [&](const Vec3d& p) {
+      const QPoint c = screenOf(p) * v->devicePixelRatioF();
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx) {
+          const QPoint q = c + QPoint(dx, dy);
+          if (!frame.rect().contains(q)) continue;
+          const QColor px = frame.pixelColor(q);
+          if (px.red() > 200 && px.green() > 160 && px.blue() < 110) return true;
+        }
+      return false;
+    };
+    QVERIFY(yellowNear(a));
+    QVERIFY(yellowNear(b));
+    QVERIFY2(yellowNear(a + 0.75 * (b - a)), "the measured segment is hidden by the mesh");
+
     test::saveScreenshot(w_.get(), QStringLiteral("main-window-measure"));
 
-    w_->action(QStringLiteral("measure"))->trigger();
+    // French: the status bar's reading with a decimal comma and French words.
+    w_->setLanguage(QStringLiteral("fr"));
+    QApplication::processEvents();
+    QVERIFY2(status->text().startsWith(QStringLiteral("Distance : 111,")),
+             qPrintable(status->text()));
+    QCOMPARE(status->text(), label->text());
+    QCOMPARE(w_->propertiesPanel()->value(QStringLiteral("size")),
+             QStringLiteral("200,0 × 50,0 × 100,0 mm"));
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-measure"));
+    w_->setLanguage(QStringLiteral("zh_CN"));
+    QApplication::processEvents();
+    QCOMPARE(status->text(), label->text());
+    test::saveScreenshot(w_.get(), QStringLiteral("main-window-measure"));
+    w_->setLanguage(QStringLiteral("en"));
+    QApplication::processEvents();
+    QCOMPARE(status->text(), label->text());
+    QVERIFY(status->text().startsWith(QStringLiteral("Distance: 111.")));
+
+    // Undoing the layer's addition takes its measurement (and the status
+    // bar's reading) with it.
     doc()->undoStack()->undo();
+    QCOMPARE(doc()->count(), before);
+    QVERIFY(!v->measuredDistance());
+    QVERIFY(!status->isVisible());
+    QVERIFY(status->text().isEmpty());
+    // So does deleting it.
+    doc()->undoStack()->redo();
+    QCOMPARE(doc()->count(), before + 1);
+    v->addMeasurePoint(a, steps_id);
+    v->addMeasurePoint(b, steps_id);
+    QVERIFY(status->isVisible());
+    doc()->undoStack()->push(new RemoveLayerCommand(doc(), steps_id));
+    QVERIFY(!v->measuredDistance());
+    QVERIFY(!status->isVisible());
+    // A point on no layer (or on a layer that stays) keeps its measurement.
+    v->addMeasurePoint(a);
+    v->addMeasurePoint(b);
+    doc()->undoStack()->undo();  // the removal: the layer comes back
+    QVERIFY(v->measuredDistance());
+    w_->action(QStringLiteral("measure"))->trigger();
+    QVERIFY(!status->isVisible());
+    doc()->undoStack()->undo();  // the addition
     QCOMPARE(doc()->count(), before);
     for (int id : doc()->ids())
       doc()->setVisible(id, true);

@@ -3,6 +3,7 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QEvent>
+#include <QFontMetrics>
 #include <QFormLayout>
 #include <QLabel>
 #include <QPointer>
@@ -56,6 +57,65 @@ class RelayoutOnChange : public QObject {
 };
 
 const char* const kButtonsFilter = "headscanWizardButtons";
+const char* const kPaddingFilter = "headscanButtonPadding";
+
+/// What padButton() asks of a button's width.
+int paddedWidth(const QAbstractButton* b) {
+  // "&&" is a literal ampersand; a single '&' marks the mnemonic, not drawn.
+  QString text = b->text();
+  text.replace(QLatin1String("&&"), QString(QChar(0x1)));
+  text.remove(QLatin1Char('&'));
+  text.replace(QChar(0x1), QLatin1Char('&'));
+  const QFontMetrics fm(b->font());
+  const int margin = std::max(kButtonTextMargin, fm.height());
+  int width = fm.horizontalAdvance(text) + 2 * margin;
+  if (!b->icon().isNull()) width += b->iconSize().width() + fm.horizontalAdvance(QLatin1Char(' '));
+  return std::max(width, b->sizeHint().width());
+}
+
+/// Keeps padButton()'s width as the button's text, font or language
+/// changes. A text set by setText() sends the button no event of its own,
+/// but it repaints: a paint that finds the width stale asks for the new one
+/// on the next event-loop turn (never inside the paint).
+class ButtonPadding : public QObject {
+ public:
+  explicit ButtonPadding(QAbstractButton* button) : QObject(button), button_(button) {
+    setObjectName(QLatin1String(kPaddingFilter));
+    button->installEventFilter(this);
+  }
+  void apply() {
+    pending_ = false;
+    const int width = paddedWidth(button_);
+    if (button_->minimumWidth() != width) button_->setMinimumWidth(width);
+  }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    switch (event->type()) {
+      case QEvent::LanguageChange:
+      case QEvent::FontChange:
+      case QEvent::StyleChange:
+      case QEvent::Show:
+        schedule();
+        break;
+      case QEvent::Paint:
+        if (!pending_ && button_->minimumWidth() != paddedWidth(button_)) schedule();
+        break;
+      default:
+        break;
+    }
+    return QObject::eventFilter(watched, event);
+  }
+
+ private:
+  void schedule() {
+    if (pending_) return;
+    pending_ = true;
+    QTimer::singleShot(0, this, [this] { apply(); });
+  }
+  QAbstractButton* button_;
+  bool pending_ = false;
+};
 // Where sizeDialogToScreen() leaves its rule, for dialogSizeOn().
 const char* const kComfortable = "headscanDialogComfortable";
 const char* const kFraction = "headscanDialogFraction";
@@ -131,15 +191,8 @@ void translateWizardButtons(QWizard* wizard) {
   // translations ("< Précédent") touched the frame. Each button is made at
   // least as wide as its own text plus the style's padding on both sides.
   for (const auto which : {QWizard::BackButton, QWizard::NextButton, QWizard::CommitButton,
-                           QWizard::FinishButton, QWizard::CancelButton, QWizard::HelpButton}) {
-    QAbstractButton* b = wizard->button(which);
-    if (!b) continue;
-    QString text = b->text();
-    text.remove(QLatin1Char('&'));
-    const QFontMetrics fm(b->font());
-    const int padding = 2 * fm.height();
-    b->setMinimumWidth(std::max(b->sizeHint().width(), fm.horizontalAdvance(text) + padding));
-  }
+                           QWizard::FinishButton, QWizard::CancelButton, QWizard::HelpButton})
+    padButton(wizard->button(which));
   if (!wizard->findChild<QObject*>(QLatin1String(kButtonsFilter), Qt::FindDirectChildrenOnly)) {
     QPointer<QWizard> guard(wizard);
     // Language changes only: translateWizardButtons() itself sets the style
@@ -152,6 +205,15 @@ void translateWizardButtons(QWizard* wizard) {
         true);
     filter->setObjectName(QLatin1String(kButtonsFilter));
   }
+}
+
+void padButton(QAbstractButton* button) {
+  if (!button) return;
+  // ButtonPadding has no meta-object of its own: found by its unique name.
+  QObject* found =
+      button->findChild<QObject*>(QLatin1String(kPaddingFilter), Qt::FindDirectChildrenOnly);
+  auto* padding = found ? static_cast<ButtonPadding*>(found) : new ButtonPadding(button);
+  padding->apply();
 }
 
 QSize dialogSizeFor(QSize available, QSize minimum, QSize comfortable, double fraction) {

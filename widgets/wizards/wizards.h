@@ -11,6 +11,7 @@
 
 #include "widgets/studio_context.h"
 
+class QAbstractButton;
 class QFormLayout;
 class QWidget;
 class QWizard;
@@ -27,6 +28,19 @@ QWizard* createWizard(const QString& name, const StudioContext& context, QWidget
 /// are not installed with the studio) and makes each button at least as
 /// wide as its text; done again by itself when the language changes.
 void translateWizardButtons(QWizard* wizard);
+
+/// Gives `button` room round its text: its minimum width becomes the width
+/// of its text (mnemonic '&' left out) and icon plus a margin of
+/// max(12 px, the font's height) on each side, never less than the style's
+/// own size hint. It follows the button from then on: whenever the text,
+/// font or language has changed (a page's retranslate, "Start" becoming
+/// "Resume") the width is worked out again before the next paint settles,
+/// so pages call it once, after creating the button. The wizards' own
+/// buttons get it from translateWizardButtons(). Safe to call twice.
+void padButton(QAbstractButton* button);
+
+/// The smallest margin padButton() leaves on each side of a button's text, in pixels.
+constexpr int kButtonTextMargin = 12;
 
 /// The size a dialog opens at on a screen whose available area is
 /// `available`: `fraction` of it in each direction (0.75 for the wizards),
