@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "engine/core/error.h"
+#include "engine/fusion/hardware_pose_detail.h"
+#include "engine/fusion/hardware_pose_stream.h"
 
 namespace headscan::fusion {
 namespace {
@@ -22,40 +24,16 @@ double number(const nlohmann::json& j, const char* key, const std::string& sourc
   return j[key].get<double>();
 }
 
-Eigen::Vector3d vec3(const nlohmann::json& j, const Eigen::Vector3d& fallback) {
-  if (!j.is_array() || j.size() != 3) return fallback;
-  for (const auto& x : j)
-    if (!x.is_number()) return fallback;
-  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-}
-
 Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   const double a = w.norm();
   if (a < 1e-12) return Eigen::Matrix3d::Identity();
   return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
 }
 
-// A number at manifest path a.b.c, or the fallback when absent or not a finite number.
-double manifestNumber(const nlohmann::json& j, std::initializer_list<const char*> path,
-                      double fallback) {
-  const nlohmann::json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return fallback;
-    p = &(*p)[k];
-  }
-  if (!p->is_number()) return fallback;
-  const double v = p->get<double>();
-  return std::isfinite(v) ? v : fallback;
-}
-
-// Heading of the base's forward axis projected on the floor plane.
-double headingOf(const Eigen::Matrix3d& R_world_base) {
-  return std::atan2(R_world_base(1, 0), R_world_base(0, 0));
-}
-
-double unwrapNear(double reference, double angle) {
-  return reference + std::remainder(angle - reference, 2 * M_PI);
-}
+using detail::headingOf;
+using detail::manifestNumber;
+using detail::unwrapNear;
+using detail::vec3;
 
 }  // namespace
 
@@ -195,6 +173,8 @@ HardwarePoseEstimator::HardwarePoseEstimator(const SessionManifest& manifest,
 
   if (options.mode == HardwarePoseMode::Legacy || !use_imu_)
     buildLegacy(manifest, imu, odometry, options);
+  else if (options.mode == HardwarePoseMode::Causal)
+    buildCausal(manifest, imu, odometry, options);
   else
     buildCalibrated(manifest, imu, odometry, options);
 }
@@ -276,14 +256,42 @@ std::optional<Eigen::Vector2d> circleCentre(const std::vector<Eigen::Vector2d>& 
 
 }  // namespace
 
+void HardwarePoseEstimator::buildCausal(const SessionManifest& manifest,
+                                        const std::vector<ImuSample>& imu,
+                                        const std::vector<OdometrySample>& odo,
+                                        const HardwarePoseOptions& o) {
+  // The one causal implementation is the stream's (a live scan feeds it
+  // sample by sample); here it takes the whole session at once.
+  planar_ = false;
+  HardwarePoseStream stream(manifest, o);
+  stream.assign(imu, odo);
+  HardwarePoseStream::State st = stream.state();
+  attitude_.reserve(st.attitude.size());
+  for (std::size_t i = 0; i < st.attitude.size(); ++i)
+    attitude_.push_back({st.attitude_t[i], st.attitude[i]});
+  base_.reserve(st.base_t.size());
+  const PlanarPose start = rig_.startPose();
+  for (std::size_t j = 0; j < st.base_t.size(); ++j)
+    base_.push_back({st.base_t[j], start, st.base_position[j], st.base_distance[j]});
+  calibration_ = st.calibration;
+  const double g = manifestNumber(manifest.sensor, {"imu", "accel", "gravity_mps2"}, 9.80665);
+  const double sigma_b =
+      manifestNumber(manifest.sensor, {"imu", "accel", "bias_sigma_mg"}, o.accel_bias_prior_mg) *
+      9.80665e-3;
+  tilt_sigma_rad_ =
+      detail::tiltSigma(sigma_b, detail::accelPriorSeconds(sigma_b, g), st.driven_s, g);
+  heading_sigma_rad_ = detail::headingSigma(tilt_sigma_rad_);
+  scale_sigma_ = st.scale_sigma;
+}
+
 void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
                                             const std::vector<ImuSample>& imu,
                                             const std::vector<OdometrySample>& odo,
                                             const HardwarePoseOptions& o) {
+  // Offline: the calibrations from the whole session first, then the
+  // poses (the causal mode is buildCausal's).
   planar_ = false;
-  const bool causal = o.mode == HardwarePoseMode::Causal;
   const Eigen::Matrix3d Rm = rig_.T_base_camera.linear();
-  const Eigen::Vector3d tm = rig_.T_base_camera.translation();
   // Up in the camera frame on a flat floor: the mount's, whatever the heading.
   const Eigen::Vector3d up_c = Rm.transpose() * Eigen::Vector3d::UnitZ();
   const nlohmann::json& sen = manifest.sensor;
@@ -302,41 +310,20 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   calibration_.turns = std::fabs(psi_odo.back()) / (2 * M_PI);
 
   // Standstill before the robot drives: no pulse on either wheel.
-  std::size_t moving = 1;
-  while (moving < no && odo[moving].left_ticks == odo[0].left_ticks &&
-         odo[moving].right_ticks == odo[0].right_ticks)
-    ++moving;
+  const std::size_t moving = detail::firstMovingSample(odo);
   const double t_still_end = odo[moving - 1].t;
-  Eigen::Vector3d gyro_bias0 = Eigen::Vector3d::Zero();
-  if (t_still_end - odo[0].t >= o.min_standstill_s) {
-    // The wheels may have started turning any time after the last still
-    // sample; leave a margin of one IMU period.
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (const ImuSample& s : imu)
-      if (s.t >= odo[0].t && s.t < t_still_end - 0.02) {
-        sum += s.gyro;
-        ++n;
-      }
-    if (n >= 10) {
-      gyro_bias0 = sum / n;
-      calibration_.standstill_s = t_still_end - odo[0].t;
-    }
-  }
+  const Eigen::Vector3d gyro_bias0 = detail::standstillGyroBias(
+      imu, odo[0].t, t_still_end, o.min_standstill_s, &calibration_.standstill_s);
   calibration_.gyro_bias_radps = gyro_bias0;
 
   // Accelerometer offset: the residual against gravity on the flat floor,
-  // averaged over whole loops (offline) or over what has been driven
-  // (causal), shrunk towards the prior by the floor's own tilt, which is
-  // correlated over a wave of the floor: T0 seconds of driving weigh as much
-  // as the prior (assumed floor: 1 degree RMS slope, 3 s correlation).
+  // averaged over whole loops, shrunk towards the prior by the floor's own
+  // tilt (detail::accelPriorSeconds).
   const double sigma_b =
       manifestNumber(sen, {"imu", "accel", "bias_sigma_mg"}, o.accel_bias_prior_mg) * 9.80665e-3;
-  const double floor_slope = 0.0175, floor_corr_s = 3.0;
-  const double T0 = sigma_b > 0 ? std::pow(floor_slope * g / sigma_b, 2) * 2 * floor_corr_s
-                                : std::numeric_limits<double>::infinity();
+  const double T0 = detail::accelPriorSeconds(sigma_b, g);
   double t_bias_end = odo.back().t;
-  if (!causal && calibration_.turns >= 1) {
+  if (calibration_.turns >= 1) {
     const double whole = 2 * M_PI * std::floor(calibration_.turns);
     for (std::size_t j = 0; j < no; ++j)
       if (std::fabs(psi_odo[j]) >= whole) {
@@ -347,12 +334,12 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   auto residualWeight = [&](std::size_t i) {
     if (i == 0) return 0.0;
     const double t = imu[i].t;
-    if (t <= t_still_end || (!causal && t > t_bias_end)) return 0.0;
+    if (t <= t_still_end || t > t_bias_end) return 0.0;
     return imu[i].t - imu[i - 1].t;
   };
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
   double driven_s = 0;
-  if (!causal && std::isfinite(T0)) {
+  if (std::isfinite(T0)) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < imu.size(); ++i) {
       const double w = residualWeight(i);
@@ -362,22 +349,15 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
     accel_bias = sum / (driven_s + T0);
   }
 
-  // Hard iron: the manifest's calibration, else (offline) the centre of the
-  // circle the field draws in the horizontal plane of the camera over the
-  // loop; its vertical part is not observable and does not matter for the
+  // Hard iron: the manifest's calibration, else the centre of the circle
+  // the field draws in the horizontal plane of the camera over the loop;
+  // its vertical part is not observable and does not matter for the
   // heading (only the horizontal field is used).
   Eigen::Vector3d hard_iron = Eigen::Vector3d::Zero();
   Eigen::Vector3d field_world = Eigen::Vector3d::Zero();
-  calibration_.hard_iron_source = "none";
-  if (sen.contains("imu") && sen["imu"].contains("mag")) {
-    const auto& mag = sen["imu"]["mag"];
-    if (mag.contains("hard_iron_ut")) {
-      hard_iron = vec3(mag["hard_iron_ut"], hard_iron);
-      calibration_.hard_iron_source = "manifest";
-    }
-    if (mag.contains("field_world_ut")) field_world = vec3(mag["field_world_ut"], field_world);
-  }
-  if (calibration_.hard_iron_source == "none" && !causal && calibration_.turns >= 0.5) {
+  calibration_.hard_iron_source =
+      detail::manifestCompass(sen, &hard_iron, &field_world) ? "manifest" : "none";
+  if (calibration_.hard_iron_source == "none" && calibration_.turns >= 0.5) {
     const Eigen::Vector3d e1 = up_c.unitOrthogonal();
     const Eigen::Vector3d e2 = up_c.cross(e1);
     std::vector<Eigen::Vector2d> pts;
@@ -391,9 +371,8 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   }
   calibration_.hard_iron_ut = hard_iron;
 
-  // Start orientation: the rig's heading; offline, tilted by the corrected
-  // accelerometer over the first 0.3 s (the floor under the start); causal,
-  // level until the offset is known.
+  // Start orientation: the rig's heading, tilted by the corrected
+  // accelerometer over the first 0.3 s (the floor under the start).
   const Eigen::Matrix3d R_flat = cameraPoseOfBase(rig_, rig_.startPose()).linear();
   Eigen::Matrix3d R0 = R_flat;
   Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::Zero();
@@ -406,47 +385,31 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   }
   a0 /= n0;
   m0 /= n0;
-  if (!causal && (a0 - accel_bias).norm() > 1e-6)
+  if ((a0 - accel_bias).norm() > 1e-6)
     R0 =
         R_flat *
         Eigen::Quaterniond::FromTwoVectors((a0 - accel_bias).normalized(), up_c).toRotationMatrix();
   if (field_world.norm() < 1e-9) field_world = R0 * (m0 - hard_iron);
 
-  // The filter; offline twice: the first pass's mean gyro bias starts the second.
+  // The filter, twice: the first pass's mean gyro bias starts the second.
   auto run = [&](const Eigen::Vector3d& bias_start, bool store) {
     OrientationFilter filter(R0, o.filter, field_world, hard_iron);
     filter.setGyroBias(bias_start);
-    Eigen::Vector3d bias_sum = Eigen::Vector3d::Zero(), res_sum = Eigen::Vector3d::Zero();
-    double res_t = 0;
+    Eigen::Vector3d bias_sum = Eigen::Vector3d::Zero();
     int nb = 0;
-    Eigen::Vector3d b = accel_bias;
     if (store) attitude_.reserve(imu.size());
     for (std::size_t i = 0; i < imu.size(); ++i) {
-      if (causal && std::isfinite(T0)) {
-        const double w = residualWeight(i);
-        res_sum += w * (imu[i].accel - g * up_c);
-        res_t += w;
-        b = res_sum / (res_t + T0);
-      }
-      filter.update(imu[i], i == 0 ? 0.0 : imu[i].t - imu[i - 1].t, b);
+      filter.update(imu[i], i == 0 ? 0.0 : imu[i].t - imu[i - 1].t, accel_bias);
       if (store) attitude_.push_back({imu[i].t, Eigen::Quaterniond(filter.orientation())});
       if (2 * i >= imu.size()) {
         bias_sum += filter.gyroBias();
         ++nb;
       }
     }
-    if (causal) {
-      accel_bias = b;
-      driven_s = res_t;
-    }
     return Eigen::Vector3d(bias_sum / std::max(1, nb));
   };
-  if (causal) {
-    run(gyro_bias0, true);
-  } else {
-    const Eigen::Vector3d b1 = run(gyro_bias0, false);
-    run(calibration_.standstill_s > 0 ? gyro_bias0 : b1, true);
-  }
+  const Eigen::Vector3d b1 = run(gyro_bias0, false);
+  run(calibration_.standstill_s > 0 ? gyro_bias0 : b1, true);
   calibration_.accel_bias_mps2 = accel_bias;
 
   // Heading of the base by the IMU at each encoder sample, unwrapped.
@@ -456,48 +419,25 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
     psi_imu[j] = j == 0 ? headingOf(Rb) : unwrapNear(psi_imu[j - 1], headingOf(Rb));
   }
 
-  // Slip scale: IMU heading change / odometry heading change (a slip both
-  // wheels share shortens both alike). The IMU heading's error at each end
-  // is about 0.3 degree (the compass with the calibrated tilt; a constant,
-  // so the causal estimate at t depends on nothing after t); prior 1 +-
+  // Slip scale from the whole loop; the IMU heading's error at each end is
+  // about 0.3 degree (the compass with the calibrated tilt); prior 1 +-
   // odometry_scale_prior.
-  tilt_sigma_rad_ = std::max(0.0017, sigma_b * std::sqrt(T0 / (T0 + driven_s)) / g);
-  heading_sigma_rad_ = std::hypot(2.6 * tilt_sigma_rad_, 0.002);
-  // Causal: the IMU heading at time t is as good as the tilt known by then
-  // (the offset's running estimate), so early headings weigh less.
-  auto headingSigmaAt = [&](double t) {
-    if (!causal) return 0.005;
-    const double driven = std::max(0.0, t - t_still_end);
-    const double tilt = std::max(0.0017, sigma_b * std::sqrt(T0 / (T0 + driven)) / g);
-    return std::max(0.005, std::hypot(2.6 * tilt, 0.002));
-  };
+  tilt_sigma_rad_ = detail::tiltSigma(sigma_b, T0, driven_s, g);
+  heading_sigma_rad_ = detail::headingSigma(tilt_sigma_rad_);
+  const double kHeadingSigma = 0.005;
   const double prior_info = 1.0 / (o.odometry_scale_prior * o.odometry_scale_prior);
-  auto scaleFrom = [&](double d_odo, double d_imu, double t) {
-    const double sigma_psi = std::sqrt(2.0) * headingSigmaAt(t);
-    const double info = d_odo * d_odo / (sigma_psi * sigma_psi);
-    const double s = (prior_info + d_odo * d_imu / (sigma_psi * sigma_psi)) / (prior_info + info);
-    return std::pair<double, double>{std::clamp(s, 0.8, 1.2), 1.0 / std::sqrt(prior_info + info)};
-  };
-  double scale = 1.0;
   const std::size_t j0 = moving - 1;
-  if (!causal) {
-    const auto [s, sig] =
-        scaleFrom(psi_odo.back() - psi_odo[j0], psi_imu.back() - psi_imu[j0], odo.back().t);
-    scale = s;
-    scale_sigma_ = sig;
-  }
+  const auto [scale, scale_sigma] = detail::slipScale(
+      psi_odo.back() - psi_odo[j0], psi_imu.back() - psi_imu[j0], kHeadingSigma, prior_info);
+  scale_sigma_ = scale_sigma;
 
   // Heading: the wheels' (scaled) corrected towards the IMU's by a
-  // first-order filter of their difference (forward and backward offline,
-  // so without lag); the correction turns the attitudes about the vertical.
+  // first-order filter of their difference, forward and backward (so
+  // without lag); the correction turns the attitudes about the vertical.
   if (o.heading_odometry_tau_s > 0 && no > 2) {
     std::vector<double> diff(no, 0.0), psi_w(no, psi_imu[0]);
-    double s_run = scale;
-    for (std::size_t j = 1; j < no; ++j) {
-      if (causal && j > j0)
-        s_run = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0], odo[j].t).first;
-      psi_w[j] = psi_w[j - 1] + s_run * (psi_odo[j] - psi_odo[j - 1]);
-    }
+    for (std::size_t j = 1; j < no; ++j)
+      psi_w[j] = psi_w[j - 1] + scale * (psi_odo[j] - psi_odo[j - 1]);
     for (std::size_t j = 0; j < no; ++j)
       diff[j] = psi_imu[j] - psi_w[j];
     std::vector<double> lp(diff);
@@ -505,30 +445,20 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
       for (std::size_t k = 1; k < no; ++k) {
         const std::size_t j = forward ? k : no - 1 - k;
         const std::size_t prev = forward ? j - 1 : j + 1;
-        // The IMU's pull weighs by its heading's variance (causal: less
-        // while the tilt is still being learnt).
-        const double tau = o.heading_odometry_tau_s * std::pow(headingSigmaAt(odo[j].t) / 0.005, 2);
-        const double a = std::min(1.0, std::fabs(odo[j].t - odo[prev].t) / tau);
-        v[j] = v[prev] + a * (v[j] - v[prev]);
+        v[j] = detail::headingBlendStep(v[prev], v[j], std::fabs(odo[j].t - odo[prev].t),
+                                        o.heading_odometry_tau_s, kHeadingSigma);
       }
     };
     pass(lp, true);
-    if (!causal) pass(lp, false);
+    pass(lp, false);
     std::vector<double> corr(no);
     for (std::size_t j = 0; j < no; ++j)
       corr[j] = psi_w[j] + lp[j] - psi_imu[j];
-    std::size_t j = 0;
-    for (Attitude& at : attitude_) {
-      while (j + 1 < no && odo[j + 1].t < at.t)
-        ++j;
-      double c = corr[j];
-      if (j + 1 < no && at.t > odo[j].t) {
-        const double a = std::min(1.0, (at.t - odo[j].t) / std::max(1e-9, odo[j + 1].t - odo[j].t));
-        c = corr[j] + a * (corr[j + 1] - corr[j]);
-      }
-      at.q =
-          (Eigen::Quaterniond(Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ())) * at.q).normalized();
-    }
+    for (Attitude& at : attitude_)
+      at.q = detail::turnedAboutVertical(detail::headingCorrectionAt(
+                                             at.t, no, [&](std::size_t j) { return odo[j].t; },
+                                             [&](std::size_t j) { return corr[j]; }),
+                                         at.q);
   }
 
   // Position: the scaled wheel distance along the base's forward axis
@@ -539,11 +469,6 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
   base_.reserve(no);
   base_.push_back({odo[0].t, start, p, 0.0});
   for (std::size_t j = 1; j < no; ++j) {
-    if (causal && j > j0) {
-      const auto [s, sig] = scaleFrom(psi_odo[j] - psi_odo[j0], psi_imu[j] - psi_imu[j0], odo[j].t);
-      scale = s;
-      scale_sigma_ = sig;
-    }
     const double ds = scale * (dist[j] - dist[j - 1]);
     const Eigen::Matrix3d Rb =
         attitudeAt(0.5 * (odo[j - 1].t + odo[j].t))->toRotationMatrix() * Rm.transpose();
@@ -552,19 +477,13 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
     base_.push_back({odo[j].t, start, p, travelled});
   }
   calibration_.odometry_scale = scale;
-  (void)tm;
 }
 
 std::optional<Eigen::Quaterniond> HardwarePoseEstimator::attitudeAt(double t) const {
   if (attitude_.empty()) return std::nullopt;
-  auto at = std::lower_bound(attitude_.begin(), attitude_.end(), t,
-                             [](const Attitude& s, double x) { return s.t < x; });
-  if (at == attitude_.begin()) return at->q;
-  if (at == attitude_.end()) return attitude_.back().q;
-  const Attitude& a1 = *at;
-  const Attitude& a0 = *(at - 1);
-  const double a = a1.t > a0.t ? (t - a0.t) / (a1.t - a0.t) : 0.0;
-  return a0.q.slerp(a, a1.q).normalized();
+  return detail::interpolateAttitude(
+      attitude_.size(), [&](std::size_t i) { return attitude_[i].t; },
+      [&](std::size_t i) { return attitude_[i].q; }, t);
 }
 
 double HardwarePoseEstimator::distanceAt(double t) const {
@@ -585,16 +504,9 @@ std::optional<Pose> HardwarePoseEstimator::poseAt(double t_frame) const {
   const Sample* s0 = it == base_.begin() ? &*it : &*(it - 1);
   const Sample* s1 = it == base_.end() ? &base_.back() : &*it;
   const double a = s1->t > s0->t ? std::clamp((t - s0->t) / (s1->t - s0->t), 0.0, 1.0) : 0.0;
-  if (!planar_) {
-    const Eigen::Matrix3d R = attitudeAt(t)->toRotationMatrix();
-    Pose T = Pose::Identity();
-    T.linear() = R;
-    // The tripod turned by the IMU's attitude: R_world_base = R_world_camera R_mount^T.
-    T.translation() =
-        s0->position + a * (s1->position - s0->position) +
-        R * rig_.T_base_camera.linear().transpose() * rig_.T_base_camera.translation();
-    return T;
-  }
+  if (!planar_)
+    return detail::cameraPoseFromBase(rig_, *attitudeAt(t), s0->t, s0->position, s1->t,
+                                      s1->position, t);
   PlanarPose b;
   b.x = s0->base.x + a * (s1->base.x - s0->base.x);
   b.y = s0->base.y + a * (s1->base.y - s0->base.y);

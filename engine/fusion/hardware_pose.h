@@ -87,7 +87,8 @@ enum class HardwarePoseMode {
   /// dead reckoning (heading from the wheels), flat-floor lever arm.
   Legacy,
   /// Causal: the pose at time t uses only samples up to t (a live scan); the
-  /// calibrations are running estimates with priors.
+  /// calibrations are running estimates with priors. Computed by
+  /// HardwarePoseStream, which a live scan feeds sample by sample.
   Causal,
   /// Two passes (for `reconstruct`): the calibrations from the whole
   /// session first, then the poses.
@@ -181,6 +182,9 @@ class HardwarePoseEstimator {
                    const std::vector<OdometrySample>& odometry, const HardwarePoseOptions& o);
   void buildCalibrated(const SessionManifest& manifest, const std::vector<ImuSample>& imu,
                        const std::vector<OdometrySample>& odometry, const HardwarePoseOptions& o);
+  // Causal mode: HardwarePoseStream (hardware_pose_stream.h) over the session.
+  void buildCausal(const SessionManifest& manifest, const std::vector<ImuSample>& imu,
+                   const std::vector<OdometrySample>& odometry, const HardwarePoseOptions& o);
   std::optional<Eigen::Quaterniond> attitudeAt(double t) const;
   double distanceAt(double t) const;
 

@@ -18,6 +18,6 @@ headscan_test(test_engine_fusion
 # The hardware pose on the simulator's robot and IMU (no rendering).
 if(TARGET headscan_devices_sim AND EXISTS ${PROJECT_SOURCE_DIR}/engine/robot/CMakeLists.txt)
   headscan_test(test_engine_fusion_hardware_sim
-    SOURCES hardware_pose_sim_test.cpp
+    SOURCES hardware_pose_sim_test.cpp hardware_pose_stream_test.cpp
     DEPS headscan::engine_fusion headscan::devices)
 endif()

@@ -1,0 +1,175 @@
+// HardwarePoseStream fed sample by sample against the batch causal
+// estimator built on the samples received so far (which runs the stream on
+// all of them at once): fed the simulator's IMU and encoder samples as a
+// live scan receives them, in any interleaving, across the standstill and
+// the start-up calibrations, the pose at each frame time and round it is
+// the same to the last bit. (That the refactored batch gives the previous
+// implementation's results bit for bit was checked once by a dump of both;
+// hardware_pose_test and hardware_pose_sim_test guard its behaviour.)
+#include <gtest/gtest.h>
+
+#include "devices/sim/imu_sim.h"
+#include "devices/sim/robot_sim.h"
+#include "engine/core/error.h"
+#include "engine/fusion/hardware_pose.h"
+#include "engine/fusion/hardware_pose_stream.h"
+
+namespace headscan::fusion {
+namespace {
+
+struct Streams {
+  SessionManifest manifest;
+  std::vector<ImuSample> imu;
+  std::vector<OdometrySample> odometry;
+};
+
+// A quarter of the table scene's loop (the built-in bust's geometry).
+Streams simulated(std::uint64_t seed, double duration_s) {
+  Streams s;
+  const sim::RobotParams rp;
+  const double sensor_height = 1.16;
+  const sim::RobotTrajectory trajectory = sim::simulateRobot(rp, duration_s, seed);
+  const Pose mount = sim::cameraMount(rp, sensor_height, Eigen::Vector3d(0, 0, 1.08));
+  const sim::ImuParams ip;
+  s.imu = sim::simulateImu(ip, trajectory, mount, seed).samples;
+  s.odometry = trajectory.odometry();
+  s.manifest.robot = rp.toJson();
+  s.manifest.robot["sensor_height_m"] = sensor_height;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r)
+    rows.push_back({mount(r, 0), mount(r, 1), mount(r, 2), mount(r, 3)});
+  s.manifest.robot["T_base_camera"] = rows;
+  s.manifest.sensor["imu"] = ip.toJson();
+  s.manifest.clock_offset_s = 0.013;
+  return s;
+}
+
+// The same streams after a standstill of `still_s` seconds (no pulse; the
+// sensor reads its first sample), as a robot that waits before it drives:
+// the batch then calibrates the gyro bias on the standstill.
+Streams withStandstill(const Streams& in, double still_s) {
+  Streams s = in;
+  s.imu.clear();
+  s.odometry.clear();
+  for (double t = 0; t < still_s; t += 0.02)
+    s.odometry.push_back({t, in.odometry.front().left_ticks, in.odometry.front().right_ticks});
+  for (double t = in.imu.front().t; t < still_s; t += 0.01) {
+    ImuSample x = in.imu.front();
+    x.t = t;
+    s.imu.push_back(x);
+  }
+  for (OdometrySample o : in.odometry) {
+    o.t += still_s;
+    s.odometry.push_back(o);
+  }
+  for (ImuSample x : in.imu) {
+    x.t += still_s;
+    s.imu.push_back(x);
+  }
+  return s;
+}
+
+void expectSamePose(const std::optional<Pose>& a, const std::optional<Pose>& b, double t) {
+  ASSERT_EQ(a.has_value(), b.has_value()) << "t = " << t;
+  if (!a) return;
+  // Exactly: the stream computes the batch's expressions in the batch's order.
+  EXPECT_TRUE(a->matrix() == b->matrix()) << "t = " << t << "\n"
+                                          << a->matrix() << "\n"
+                                          << b->matrix();
+}
+
+// Feeds both streams up to each frame time (as the live scan does), and
+// compares the stream's pose with a batch built on the samples so far,
+// at the frame time and at a few times around it.
+void compareAlong(const Streams& s, double frame_period_s, int every) {
+  const HardwarePoseOptions options = [] {
+    HardwarePoseOptions o;
+    o.mode = HardwarePoseMode::Causal;
+    return o;
+  }();
+  HardwarePoseStream stream(s.manifest, options);
+  std::vector<ImuSample> imu;
+  std::vector<OdometrySample> odo;
+  const double end = std::max(s.imu.back().t, s.odometry.back().t);
+  int frame = 0, compared = 0;
+  for (double t = 0; t <= end; t += frame_period_s, ++frame) {
+    while (imu.size() < s.imu.size() && s.imu[imu.size()].t <= t) {
+      imu.push_back(s.imu[imu.size()]);
+      stream.addImu(imu.back());
+    }
+    while (odo.size() < s.odometry.size() && s.odometry[odo.size()].t <= t) {
+      odo.push_back(s.odometry[odo.size()]);
+      stream.addOdometry(odo.back());
+    }
+    if (frame % every != 0) continue;
+    const HardwarePoseEstimator batch(s.manifest, imu, odo, options);
+    for (double dt : {0.0, -0.37, -0.011, 0.004, 0.03, 0.2}) {
+      const double tf = t + s.manifest.clock_offset_s + dt;
+      expectSamePose(stream.poseAt(tf), batch.poseAt(tf), tf);
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);
+  EXPECT_TRUE(stream.running());
+  EXPECT_TRUE(stream.settled());
+}
+
+TEST(HardwarePoseStream, EqualsTheBatchCausalEstimatorFrameByFrame) {
+  // Frames at 30 Hz but compared every 7th (the batch is the slow part).
+  compareAlong(simulated(1, 30.0), 1.0 / 30, 7);
+}
+
+TEST(HardwarePoseStream, EqualsTheBatchAfterAStandstill) {
+  // Frame times that fall between and on samples, after 1.5 s standing still.
+  compareAlong(withStandstill(simulated(2, 12.0), 1.5), 0.0137, 23);
+}
+
+TEST(HardwarePoseStream, EqualsTheBatchSampleBySample) {
+  // One stream ahead of the other by whole seconds (IMU first, then the
+  // encoders catch up), each sample compared at its own time.
+  const Streams s = simulated(3, 6.0);
+  HardwarePoseOptions options;
+  options.mode = HardwarePoseMode::Causal;
+  HardwarePoseStream stream(s.manifest, options);
+  std::vector<ImuSample> imu;
+  std::vector<OdometrySample> odo;
+  std::size_t i = 0, j = 0;
+  int step = 0;
+  while (i < s.imu.size() || j < s.odometry.size()) {
+    const bool imu_first = (step / 40) % 2 == 0;
+    if ((imu_first && i < s.imu.size()) || j >= s.odometry.size()) {
+      imu.push_back(s.imu[i++]);
+      stream.addImu(imu.back());
+    } else {
+      odo.push_back(s.odometry[j++]);
+      stream.addOdometry(odo.back());
+    }
+    if (++step % 37 == 0) {
+      const HardwarePoseEstimator batch(s.manifest, imu, odo, options);
+      const double t = (odo.empty() ? 0.0 : odo.back().t) + s.manifest.clock_offset_s;
+      for (double dt : {0.0, -0.05, 0.01})
+        expectSamePose(stream.poseAt(t + dt), batch.poseAt(t + dt), t + dt);
+    }
+  }
+}
+
+TEST(HardwarePoseStream, RefusesSamplesOutOfOrderAndHasNoPoseWithoutARobot) {
+  const Streams s = simulated(4, 2.0);
+  HardwarePoseStream stream(s.manifest);
+  stream.addImu(s.imu[5]);
+  EXPECT_THROW(stream.addImu(s.imu[4]), InputError);
+  stream.addOdometry(s.odometry[5]);
+  EXPECT_THROW(stream.addOdometry(s.odometry[4]), InputError);
+
+  SessionManifest none;  // a hand-held scan: no robot, no pose
+  HardwarePoseStream hand(none);
+  for (const auto& x : s.imu)
+    hand.addImu(x);
+  for (const auto& x : s.odometry)
+    hand.addOdometry(x);
+  EXPECT_FALSE(hand.poseAt(1.0).has_value());
+  EXPECT_FALSE(hand.running());
+}
+
+}  // namespace
+}  // namespace headscan::fusion
