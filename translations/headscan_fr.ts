@@ -223,16 +223,12 @@
         <translation>échec</translation>
     </message>
     <message>
-        <source>|g| = %1 m/s², expected %2 ± %3</source>
-        <translation>|g| = %1 m/s², attendu %2 ± %3</translation>
-    </message>
-    <message>
         <source>board %1, protocol %2, firmware %3, state %4; driven %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks; %10</source>
         <translation>carte %1, protocole %2, micrologiciel %3, état %4 ; roulé %5 s à 13 / 16 tr/min : %6 mesures IMU et %7 d&apos;odométrie, roues %8 / %9 impulsions ; %10</translation>
     </message>
     <message>
         <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot&apos;s wheels turn for half a second at 13 / 16 rpm, and its accelerometer must read gravity within %1 m/s².</source>
-        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13 / 16 tr/min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
+        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13 / 16 tr/⁠min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
     </message>
     <message>
         <source>%1 IMU samples in %2 s (%3 Hz), %4, field %5 µT</source>
@@ -241,6 +237,10 @@
     <message>
         <source>encoders answer: %1 / %2 ticks in %3 s at %4 / %5 rpm (a circle of %6 m)</source>
         <translation>les codeurs répondent : %1 / %2 impulsions en %3 s à %4 / %5 tr/min (un cercle de %6 m)</translation>
+    </message>
+    <message>
+        <source>|g| = %1&#xa0;m/s², expected %2 ± %3</source>
+        <translation>|g| = %1 m/s², attendu %2 ± %3</translation>
     </message>
 </context>
 <context>

@@ -221,10 +221,6 @@
         <translation>失败</translation>
     </message>
     <message>
-        <source>|g| = %1 m/s², expected %2 ± %3</source>
-        <translation>|g| = %1 m/s²，应为 %2 ± %3</translation>
-    </message>
-    <message>
         <source>board %1, protocol %2, firmware %3, state %4; driven %5 s at 13 / 16 rpm: %6 IMU and %7 odometry samples, wheels %8 / %9 ticks; %10</source>
         <translation>主板 %1，协议 %2，固件 %3，状态 %4；以 13 / 16 转/分运行 %5 秒：%6 个 IMU 采样和 %7 个里程计采样，车轮 %8 / %9 个脉冲；%10</translation>
     </message>
@@ -239,6 +235,10 @@
     <message>
         <source>encoders answer: %1 / %2 ticks in %3 s at %4 / %5 rpm (a circle of %6 m)</source>
         <translation>编码器有响应：以 %4 / %5 转/分在 %3 秒内 %1 / %2 个脉冲（圆半径 %6 米）</translation>
+    </message>
+    <message>
+        <source>|g| = %1&#xa0;m/s², expected %2 ± %3</source>
+        <translation>|g| = %1 m/s²，应为 %2 ± %3</translation>
     </message>
 </context>
 <context>
