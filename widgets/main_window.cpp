@@ -182,7 +182,9 @@ MainWindow::MainWindow(std::unique_ptr<StudioSettings> settings, QWidget* parent
     // The message is the engine's (English); the rest is translated.
     log_->error(
         [tt = tasks_->titleText(), message] { return tr("%1 failed: %2").arg(tt(), message); });
-    statusBar()->showMessage(tr("%1 failed: %2").arg(t, message), 8000);
+    // The whole (engine, English) message is in the log; the status bar
+    // only points there, and drops it on a language change.
+    statusBar()->showMessage(tr("%1 failed (details in the log)").arg(t), 8000);
   });
   connect(tasks_, &TaskRunner::finished, this, [this] {
     updateActions();
@@ -484,6 +486,7 @@ void MainWindow::retranslate() {
   StudioCommand::retranslateStack(doc_->undoStack());
   history_->setStack(nullptr);
   history_->setStack(doc_->undoStack());
+  statusBar()->clearMessage();
   hint_->setText(tr("Left drag: orbit · middle drag: pan · wheel: zoom · M: measure"));
   updateMeasureStatus();
 }

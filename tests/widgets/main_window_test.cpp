@@ -11,7 +11,9 @@
 #include <QFontDatabase>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListView>
 #include <QMimeData>
+#include <QScrollBar>
 #include <QSet>
 #include <QTableWidget>
 #include <QThread>
@@ -502,6 +504,9 @@ class MainWindowTest : public QObject {
   }
 
   void screenshotsInEnglishFrenchAndChinese() {
+    // The bust's properties are shown (and checked for clipping by eye).
+    for (int id : doc()->ids())
+      if (doc()->find(id)->name == QStringLiteral("Procedural bust")) doc()->setCurrentLayer(id);
     w_->view()->resetCamera();
     const QImage en = test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
     QCOMPARE(en.size(), QSize(1280, 800) * w_->devicePixelRatio());
@@ -510,6 +515,34 @@ class MainWindowTest : public QObject {
     QCOMPARE(installedLanguage(), QStringLiteral("fr"));
     QCOMPARE(w_->action(QStringLiteral("open"))->text(), QStringLiteral("&Ouvrir\u2026"));
     QCOMPARE(w_->settings()->language(), QStringLiteral("fr"));
+    QApplication::processEvents();
+    // Lines written in English before the change are now French: the
+    // studio's messages keep their source text and arguments.
+    const QStringList fr = w_->log()->lines();
+    QVERIFY(fr.filter(QStringLiteral("Démarré : Construction du buste procédural")).size() >= 1);
+    QVERIFY(fr.filter(QStringLiteral("Annulé : Construction du buste procédural (le document est "
+                                     "inchangé)"))
+                .size() >= 1);
+    for (const QString& line : fr)
+      QVERIFY2(!line.contains(QStringLiteral("Started:")) &&
+                   !line.contains(QStringLiteral("Done:")) &&
+                   !line.contains(QStringLiteral("procedural bust")) &&
+                   !line.contains(QStringLiteral("ready.")),
+               qPrintable(line));
+    // The widget shows the same lines.
+    auto* logView = w_->findChild<LogWidget*>();
+    QVERIFY(logView);
+    QVERIFY(logView->toPlainText().contains(QStringLiteral("Démarré : Construction du buste")));
+    // The History dock: every entry fits its dock (elided, whole text as
+    // tooltip), no horizontal scroll bar.
+    auto* history = w_->findChild<QListView*>(QStringLiteral("history"));
+    QVERIFY(history);
+    QVERIFY(!history->horizontalScrollBar()->isVisible());
+    for (int r = 0; r < history->model()->rowCount(); ++r) {
+      const QRect rect = history->visualRect(history->model()->index(r, 0));
+      QVERIFY2(rect.right() <= history->viewport()->width(),
+               qPrintable(history->model()->index(r, 0).data().toString()));
+    }
     test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
 
     w_->action(QStringLiteral("language-zh_CN"))->trigger();
@@ -519,6 +552,14 @@ class MainWindowTest : public QObject {
     // as boxes (scripts/install-deps installs one).
     QVERIFY2(!QFontDatabase().families(QFontDatabase::SimplifiedChinese).isEmpty(),
              "no font with Simplified Chinese glyphs: run scripts/install-deps");
+    QApplication::processEvents();
+    // No French left from the French run, no English from the English one.
+    for (const QString& line : w_->log()->lines())
+      QVERIFY2(
+          !line.contains(QStringLiteral("Langue")) && !line.contains(QStringLiteral("Français")) &&
+              !line.contains(QStringLiteral("Démarré")) &&
+              !line.contains(QStringLiteral("Started:")) && !line.contains(QStringLiteral("Done:")),
+          qPrintable(line));
     test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
 
     w_->action(QStringLiteral("language-en"))->trigger();
