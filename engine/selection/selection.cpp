@@ -98,6 +98,8 @@ nlohmann::json SelectionParams::toJson() const {
           {"crown_k", crown_k},
           {"crown_radius_m", crown_radius_m},
           {"crown_margin_m", crown_margin_m},
+          {"head_top_radius_m", head_top_radius_m},
+          {"head_top_gap_m", head_top_gap_m},
           {"loop_inset_m", loop_inset_m},
           {"fit_crown_normal", fit_crown_normal},
           {"keep_subject_component", keep_subject_component},
@@ -125,6 +127,8 @@ SelectionParams SelectionParams::fromJson(const nlohmann::json& j, const std::st
   readField(j, "crown_k", p.crown_k, source);
   readField(j, "crown_radius_m", p.crown_radius_m, source);
   readField(j, "crown_margin_m", p.crown_margin_m, source);
+  readField(j, "head_top_radius_m", p.head_top_radius_m, source);
+  readField(j, "head_top_gap_m", p.head_top_gap_m, source);
   readField(j, "loop_inset_m", p.loop_inset_m, source);
   readField(j, "fit_crown_normal", p.fit_crown_normal, source);
   readField(j, "keep_subject_component", p.keep_subject_component, source);
@@ -159,6 +163,9 @@ std::string SelectionParams::validate() const {
   if (!positive(crown_radius_m)) return "crown_radius_m must be > 0";
   if (!(std::isfinite(crown_margin_m) && crown_margin_m >= 0)) return "crown_margin_m must be >= 0";
   if (!std::isfinite(loop_inset_m)) return "loop_inset_m must be finite";
+  if (!(std::isfinite(head_top_radius_m) && head_top_radius_m >= 0 && head_top_radius_m <= 1))
+    return "head_top_radius_m must be in [0, 1] m";
+  if (!(head_top_gap_m > 0 && head_top_gap_m <= 0.2)) return "head_top_gap_m must be in (0, 0.2] m";
   if (!(min_component_fraction >= 0 && min_component_fraction < 1))
     return "min_component_fraction must be in [0, 1)";
   if (!(std::isfinite(fragment_gap_m) && fragment_gap_m >= 0 && fragment_gap_m <= 0.1))
@@ -443,6 +450,25 @@ Selection selectSeated(const std::vector<Vec3f>& points, const std::vector<Pose>
   s.top_m = params.crown_margin_m;
   s.support_points = k;
   const Eigen::Isometry3d T = s.planeFromWorld();
+  if (params.head_top_radius_m > 0) {
+    // The head above the crown plane (see head_top_radius_m): heights of
+    // the points over the plane near the crown's axis, followed up from
+    // the plane until a gap.
+    const double r2 = params.head_top_radius_m * params.head_top_radius_m;
+    std::vector<double> rise;
+    for (const Vec3f& p : points) {
+      const Eigen::Vector3d q = T * p.cast<double>();
+      if (q.z() > 0 && q.head<2>().squaredNorm() <= r2) rise.push_back(q.z());
+    }
+    progress.checkCancelled();
+    std::sort(rise.begin(), rise.end());
+    double top = 0;
+    for (double h : rise) {
+      if (h - top > params.head_top_gap_m) break;
+      top = h;
+    }
+    s.top_m = std::max(s.top_m, top + params.head_top_gap_m);
+  }
   std::vector<Eigen::Vector2d> loop;
   for (const auto& cam : cams)
     loop.push_back((T * cam).head<2>());

@@ -89,8 +89,22 @@ struct SelectionParams {
   int crown_k = 0;
   double crown_radius_m = 0.04;
   /// The prism reaches this far above the fitted crown plane (the top of the
-  /// head is curved, so part of it lies above the plane).
+  /// head is curved, so part of it lies above the plane), or higher, see
+  /// `head_top_radius_m`.
   double crown_margin_m = 0.05;
+  /// The head may rise higher above the crown plane than `crown_margin_m`:
+  /// the k points nearest the loop's centroid are the crown only when the
+  /// camera loop is near the top of the head; with the loop lower (a taller
+  /// sitter, a tall cap, nefertiti's rises 3.6 cm over its crown plane) they
+  /// lie round the head at the loop's height and a fixed margin would cut
+  /// its top off. So the points within this distance of the crown's axis
+  /// are followed upward from the plane while no height gap between them
+  /// exceeds `head_top_gap_m`, and the prism's top is at least that gap
+  /// above the highest of them. Something above the head but apart from it
+  /// (a lamp, a ceiling) breaks the chain and is not reached. 0: the fixed
+  /// margin alone.
+  double head_top_radius_m = 0.15;
+  double head_top_gap_m = 0.02;
   /// How far the camera-loop polygon is shrunk (positive) or grown before it
   /// bounds the seated prism. The loop is about 1 m from the head: growing it
   /// would never help, shrinking it keeps walls and furniture out.
@@ -143,7 +157,7 @@ struct Selection {
   /// Convex polygon, counter-clockwise, plane-frame (x, y) in metres.
   std::vector<Eigen::Vector2d> polygon;
   /// Heights above the plane (plane frame z). Table: [clearance, highest
-  /// camera + margin]. Seated: [-offset_head, crown margin].
+  /// camera + margin]. Seated: [-offset_head, crown margin or above the head's top].
   double bottom_m = 0.0;
   double top_m = 1.0;
   /// Where the subject is in the plane frame (x, y): the camera loop's
@@ -186,6 +200,8 @@ Selection selectTable(const std::vector<Vec3f>& points, const std::vector<Pose>&
 
 /// Algorithm 2 on a point cloud (world frame). `point_spacing_m` is the
 /// typical distance between neighbouring points (for k); 0 estimates it.
+/// The prism's top follows the head above the crown plane
+/// (`head_top_radius_m`).
 /// @throws InputError for no points/poses or fewer than 3 crown points.
 Selection selectSeated(const std::vector<Vec3f>& points, const std::vector<Pose>& poses,
                        const SelectionParams& params = {}, double point_spacing_m = 0.0,

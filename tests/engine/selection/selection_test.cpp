@@ -90,6 +90,47 @@ TEST(SelectionSeated, EditedOffsetIsReappliedAtOnce) {
   EXPECT_LT(shorter.bounds().size().z(), full - 0.1);
 }
 
+TEST(SelectionSeated, ALoopBelowTheCrownStillKeepsTheTopOfTheHead) {
+  // The camera loop 12 cm lower (eye level of a taller sitter): the points
+  // nearest its centroid lie round the head, the crown plane at the loop's
+  // height, and a fixed 5 cm margin above it cut the top of the head off.
+  // A lamp 20 cm over the head must stay out: the head's top is followed
+  // up only while the points' heights leave no gap.
+  LabelledScene s = test::makeSeatedScene(test::testBust());
+  for (Pose& p : s.poses)
+    p.translation().z() -= 0.12;
+  const TriangleMesh lamp =
+      test::gridQuad({-0.1, -0.1, s.crown_z + 0.2}, {0.2, 0, 0}, {0, 0.2, 0}, 0.01);
+  s.names.push_back("lamp");
+  s.mesh.append(lamp);
+  s.face_label.insert(s.face_label.end(), lamp.faces.size(), static_cast<int>(s.names.size()) - 1);
+
+  SelectionParams params;
+  const Selection sel = selectOnMesh(s.mesh, s.poses, SelectionMode::Seated, params);
+  EXPECT_LT(sel.plane_origin.z(), s.crown_z - 0.06);  // the "crown" is not the top here
+  EXPECT_GT(sel.plane_origin.z() + sel.top_m, s.crown_z);
+  EXPECT_LT(sel.plane_origin.z() + sel.top_m, s.crown_z + 0.2);
+  const TriangleMesh out = cropMesh(s.mesh, sel, params);
+  const double cut = sel.plane_origin.z() - params.offset_head_m;
+  const Score sc = scoreCrop(s, out, cut + 0.005);
+  EXPECT_GE(sc.subject_kept, 0.99);
+  // The bust reaches 12 cm deeper into the torso below it (the person, kept
+  // as in the simulator's scoring); nothing else: chair, room, lamp.
+  const auto keep = test::keptFaces(s, out);
+  double others = 0;
+  for (int label = 2; label < static_cast<int>(s.names.size()); ++label)
+    others += test::labelArea(s, label, -1e9, keep);
+  EXPECT_LE(others, 0.01 * test::labelArea(s, 0, cut, keep));
+  EXPECT_EQ(test::labelArea(s, static_cast<int>(s.names.size()) - 1, -1e9, keep), 0.0);
+  EXPECT_NEAR(out.bounds().max.z(), s.crown_z, 0.005);
+
+  // The paper's fixed margin alone loses the top of the head.
+  params.head_top_radius_m = 0;
+  const Selection fixed = selectOnMesh(s.mesh, s.poses, SelectionMode::Seated, params);
+  EXPECT_LT(cropMesh(s.mesh, fixed, params).bounds().max.z(), s.crown_z - 0.03);
+  EXPECT_THROW(SelectionParams::fromJson({{"head_top_gap_m", 0}}, "t"), InputError);
+}
+
 TEST(SelectionSeated, NeedsACameraLoop) {
   const LabelledScene s = test::makeSeatedScene(test::testBust());
   std::vector<Pose> one(s.poses.begin(), s.poses.begin() + 1);
