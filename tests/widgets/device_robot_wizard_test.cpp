@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <cmath>
 
@@ -81,9 +82,85 @@ class DeviceRobotWizardTest : public QObject {
     QVERIFY(w->testPage()->passed(1));
     QVERIFY(w->testPage()->passed(2));
     QVERIFY(w->testPage()->table()->item(0, 2)->text().contains(QStringLiteral("512")));
+    // The sensor's and the robot's figures are those of the half-second
+    // test, not of the simulator's whole loop: about 50 IMU samples, and
+    // 13 rpm of 663-pulse wheels give about 72 pulses in 0.5 s.
+    const QString sensor = w->testPage()->table()->item(1, 2)->text();
+    QVERIFY2(sensor.startsWith(QStringLiteral("50 IMU samples in 0.50 s (100.0 Hz)")), qPrintable(sensor));
+    QVERIFY2(sensor.contains(QStringLiteral("expected 9.81 ± 1.20")), qPrintable(sensor));
+    const QString robot = w->testPage()->table()->item(2, 2)->text();
+    QVERIFY2(robot.contains(QStringLiteral("ticks in 0.50 s")), qPrintable(robot));
+    const QStringList ticks = robot.section(QLatin1Char(':'), 1)
+                                  .trimmed()
+                                  .section(QLatin1Char(' '), 0, 2)
+                                  .split(QStringLiteral(" / "));
+    QCOMPARE(ticks.size(), 2);
+    QVERIFY2(ticks[0].toInt() > 40 && ticks[0].toInt() < 75, qPrintable(robot));
+    QVERIFY2(ticks[1].toInt() > ticks[0].toInt() && ticks[1].toInt() < 95, qPrintable(robot));
     test::saveScreenshot(w, QStringLiteral("device-check-2-tests"));
     w->accept();
     QCOMPARE(settings_->depthDevice(), QStringLiteral("sim-kinect2"));
+  }
+
+  void gravityCheckHasAStatedTolerance() {
+    auto at = [](double g) {
+      std::vector<ImuSample> v(50);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        // Noise of 30 mg either way averages out; gravity along the camera's y.
+        v[i].accel = Eigen::Vector3d(0.3 * ((i % 2) ? 1 : -1), g, 0.0);
+      }
+      return checkGravity(v);
+    };
+    QVERIFY(std::abs(at(9.80).measured_mps2 - 9.80) < 1e-9);
+    QVERIFY(at(9.80).ok);
+    QVERIFY(at(kStandardGravityMps2 + 1.1).ok);  // an MPU-6050 within its datasheet limits
+    QVERIFY(at(kStandardGravityMps2 - 1.1).ok);
+    QVERIFY(!at(kStandardGravityMps2 + 1.3).ok);
+    QVERIFY(!at(0.0).ok);            // a dead sensor
+    QVERIFY(!at(1.0).ok);            // output in g
+    QVERIFY(!at(2 * 9.80665).ok);    // wrong range: twice the counts
+    QVERIFY(!at(0.5 * 9.80665).ok);  // or half
+    QVERIFY(!checkGravity({}).ok);
+  }
+
+  void deviceCheckFailsABoardWhoseAccelerometerIsOff() {
+    // A board whose accelerometer reads half of gravity (a wrong range
+    // setting) streams and drives, but fails its test, saying why.
+    emulated::EmulatedBoardOptions options;
+    options.link_path = (test::scratchDir("studio-devices-badboard") / "ttyEMU1").string();
+    options.run_s = 5;
+    options.imu.gravity_mps2 = 0.5 * kStandardGravityMps2;
+    emulated::EmulatedBoard board(options);
+    const QString port = QString::fromStdString(options.link_path);
+    std::unique_ptr<QWizard> base(
+        createWizard(QStringLiteral("device-check"), {&doc_, settings_.get(), &log_}, nullptr));
+    auto* w = qobject_cast<DeviceCheckWizard*>(base.get());
+    QVERIFY(w);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY(test::waitIdle(w->listPage()->tasks()));
+    w->listPage()->addSerialPort(port);
+    QVERIFY(test::waitIdle(w->listPage()->tasks()));
+    int row = -1;
+    for (int r = 0; r < int(w->devices.size()); ++r)
+      if (w->devices[std::size_t(r)].port == port) row = r;
+    QVERIFY(row >= 3);
+    QTableWidget* t = w->listPage()->table();
+    for (int r = 0; r < t->rowCount(); ++r)
+      t->item(r, 0)->setCheckState(r == row ? Qt::Checked : Qt::Unchecked);
+    w->next();
+    QVERIFY(test::waitIdle(w->testPage()->tasks(), 60000));
+    QVERIFY(!w->testPage()->passed(row));
+    QCOMPARE(w->testPage()->table()->item(0, 1)->text(), QStringLiteral("failed"));
+    const QString details = w->testPage()->table()->item(0, 2)->text();
+    // Half of gravity plus the emulated chip's own 0 g offset (40 mg per axis).
+    const QRegularExpressionMatch g =
+        QRegularExpression(QStringLiteral("\\|g\\| = ([0-9.]+)[\\x{00a0} ]m/s²")).match(details);
+    QVERIFY2(g.hasMatch(), qPrintable(details));
+    QVERIFY2(g.captured(1).toDouble() < kStandardGravityMps2 - kGravityToleranceMps2,
+             qPrintable(details));
+    QVERIFY(board.sentImu().size() >= 25);  // it did stream: only the reading is wrong
+    w->reject();
   }
 
   void usbFailureIsSaidInTheUsersLanguage() {
@@ -276,7 +353,12 @@ class DeviceRobotWizardTest : public QObject {
     QVERIFY(run->emergency());
     QVERIFY(!run->startButton()->isEnabled());
     QVERIFY(!run->stopButton()->isEnabled());
-    QVERIFY(finish->isEnabled());
+    QVERIFY(!run->emergencyButton()->isEnabled());
+    // A partial loop cut by the emergency stop cannot be finished: only Cancel.
+    QVERIFY(!finish->isEnabled());
+    QVERIFY(!run->isComplete());
+    QVERIFY(w->button(QWizard::CancelButton)->isEnabled());
+    QVERIFY(!w->button(QWizard::BackButton)->isEnabled());
     const double t = run->time();
     run->start();  // refused after an emergency stop
     run->advance(5.0);

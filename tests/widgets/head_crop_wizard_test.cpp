@@ -117,6 +117,25 @@ class HeadCropWizardTest : public QObject {
     QVERIFY2(moved->faces.size() < automatic->faces.size(),
              qPrintable(
                  QStringLiteral("%1 vs %2").arg(moved->faces.size()).arg(automatic->faces.size())));
+    // The view still holds the kept part and the prism as drawn (its walls
+    // clipped round the kept part), after the move as before it.
+    {
+      const AxisBox drawn = edit->drawnSelectionBounds();
+      QVERIFY(!drawn.empty());
+      // Clipped: the seated prism reaches 300 mm below the plane, the drawing less far.
+      QVERIFY(drawn.size().z() < 0.6);
+      const QRectF viewRect(QPointF(0, 0), QSizeF(edit->view()->size()));
+      for (const AxisBox& box : {drawn, edit->keptBounds()}) {
+        const QRectF r = edit->view()->projectedBox(box);
+        QVERIFY2(viewRect.contains(r), qPrintable(QStringLiteral("%1,%2 %3x%4 in %5x%6")
+                                                      .arg(r.x())
+                                                      .arg(r.y())
+                                                      .arg(r.width())
+                                                      .arg(r.height())
+                                                      .arg(viewRect.width())
+                                                      .arg(viewRect.height())));
+      }
+    }
     test::saveScreenshot(w, QStringLiteral("head-crop-3-moved"));
 
     w->edits()->undo();

@@ -64,7 +64,7 @@ class LiveScanWizardTest : public QObject {
     fusion::HardwarePoseOptions causal;
     causal.mode = fusion::HardwarePoseMode::Causal;
     int with_hardware = 0, apart_from_truth = 0;
-    double sq = 0;
+    double sq = 0, stream_ms_max = 0, stream_ms_sum = 0;
     for (const ScanFrameLog& f : log) {
       QVERIFY(f.truth.has_value());
       // What the board had sent by the frame's time, and nothing after it.
@@ -80,12 +80,14 @@ class LiveScanWizardTest : public QObject {
       QCOMPARE(f.hardware.has_value(), expect.has_value());
       if (f.hardware) {
         ++with_hardware;
-        QVERIFY(translationDistanceBetween(*f.hardware, *expect) < 1e-9);
-        QVERIFY(rotationAngleBetween(*f.hardware, *expect) < 1e-9);
+        // The running estimator (HardwarePoseStream) is the batch, to the last bit.
+        QVERIFY2(f.hardware->matrix() == expect->matrix(), qPrintable(QString::number(f.index)));
         // Truth is millimetres away: the estimate's own error.
         if (translationDistanceBetween(*f.hardware, *f.truth) > 1e-4) ++apart_from_truth;
       }
       sq += (f.fused.translation() - f.truth->translation()).squaredNorm();
+      stream_ms_max = std::max(stream_ms_max, f.hardware_ms);
+      stream_ms_sum += f.hardware_ms;
     }
     QVERIFY(with_hardware >= int(log.size()) - 1);  // all but the first frame, before any sample
     QVERIFY2(apart_from_truth >= with_hardware * 9 / 10,
@@ -97,10 +99,13 @@ class LiveScanWizardTest : public QObject {
     QElapsedTimer clock;
     clock.start();
     const fusion::HardwarePoseEstimator whole(simulation.manifest(), imu, odo, causal);
+    const double batch_ms = clock.nsecsElapsed() * 1e-6;
     qInfo(
         "live scan: %d frames, camera position error against truth %.1f mm RMS (no alignment); "
-        "estimator on %zu IMU + %zu odometry samples built in %lld ms",
-        int(log.size()), ate * 1000, imu.size(), odo.size(), (long long)clock.elapsed());
+        "running estimator %.3f ms a frame (mean), %.3f ms (max); the batch rebuilt on the whole "
+        "loop's %zu IMU + %zu odometry samples takes %.2f ms",
+        int(log.size()), ate * 1000, stream_ms_sum / double(log.size()), stream_ms_max, imu.size(),
+        odo.size(), batch_ms);
   }
 
  private slots:

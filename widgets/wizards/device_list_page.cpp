@@ -15,6 +15,7 @@
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
 #include "widgets/wizards/device_check_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -81,9 +82,11 @@ DeviceListPage::DeviceListPage(DeviceCheckWizard* wizard) : QWizardPage(wizard),
   port_->setPlaceholderText(QStringLiteral("/dev/ttyACM0"));
   row->addWidget(port_, 1);
   auto* add = new QPushButton(tr("Add"), this);
+  padButton(add);
   add->setObjectName(QStringLiteral("addSerialPort"));
   row->addWidget(add);
   auto* again = new QPushButton(tr("Scan again"), this);
+  padButton(again);
   row->addWidget(again);
   layout->addLayout(row);
   // The progress without its own Cancel: the wizard's Cancel (or Stop) ends the task.

@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <thread>
 
@@ -20,6 +21,18 @@
 #include "widgets/wizards/device_check_wizard.h"
 
 namespace headscan::studio {
+
+GravityCheck checkGravity(const std::vector<ImuSample>& samples) {
+  GravityCheck g;
+  if (samples.empty()) return g;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : samples)
+    sum += s.accel;
+  g.measured_mps2 = (sum / double(samples.size())).norm();
+  g.ok = std::isfinite(g.measured_mps2) &&
+         std::abs(g.measured_mps2 - kStandardGravityMps2) <= kGravityToleranceMps2;
+  return g;
+}
 
 namespace {
 struct TestResult {
@@ -38,23 +51,34 @@ QString boardState(const std::string& state) {
   return QString::fromStdString(state);
 }
 
+/// "|g| = 9.80 m/s², expected 9.81 ± 1.20", in the wizard's language (the
+/// number and its unit joined by a no-break space: a wrapped row keeps them together).
+QString gravityText(const GravityCheck& g, const QLocale& l) {
+  return DeviceTestPage::tr("|g| = %1 m/s², expected %2 ± %3")
+      .arg(l.toString(g.measured_mps2, 'f', 2), l.toString(kStandardGravityMps2, 'f', 2),
+           l.toString(kGravityToleranceMps2, 'f', 2));
+}
+
+/// How long each robot test drives: the paper's speeds for half a second.
+constexpr double kDriveS = 0.5;
+
 /// The robot board on `port` (devices/arduino): its Hello (board, protocol
 /// and firmware), a status reply, and the streams while the wheels turn at
-/// the paper's speeds for half a second. Throws InputError when the board
-/// cannot be opened or does not answer; Cancelled.
+/// the paper's speeds for half a second; the accelerometer must read
+/// gravity. Throws InputError when the board cannot be opened or does not
+/// answer; Cancelled.
 TestResult testSerialBoard(const std::string& port, const QLocale& l, const Progress& progress) {
-  const double drive_s = 0.5;
   TestResult r;
   std::unique_ptr<RobotSource> source = openSerialRobot(port);
   auto* robot = dynamic_cast<SerialRobot*>(source.get());
   const nlohmann::json board = robot->sensorJson().value("board", nlohmann::json::object());
   const nlohmann::json status = robot->status();
   RobotSamples all;
+  const auto started = std::chrono::steady_clock::now();
   robot->start(13.0, 16.0);
   try {
-    const auto end = std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                         std::chrono::duration<double>(drive_s));
+    const auto end = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(kDriveS));
     while (std::chrono::steady_clock::now() < end) {
       progress.checkCancelled();
       RobotSamples s = robot->poll();
@@ -67,6 +91,8 @@ TestResult testSerialBoard(const std::string& port, const QLocale& l, const Prog
     throw;
   }
   robot->stop();
+  const double driven_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   RobotSamples rest = robot->poll();
   all.imu.insert(all.imu.end(), rest.imu.begin(), rest.imu.end());
   all.odometry.insert(all.odometry.end(), rest.odometry.begin(), rest.odometry.end());
@@ -75,21 +101,24 @@ TestResult testSerialBoard(const std::string& port, const QLocale& l, const Prog
     return left ? all.odometry.back().left_ticks - all.odometry.front().left_ticks
                 : all.odometry.back().right_ticks - all.odometry.front().right_ticks;
   };
+  const GravityCheck g = checkGravity(all.imu);
   // At 100 Hz and 50 Hz half a second gives about 50 and 25 samples; a
   // loaded host may poll late, so ask for well over half of them.
-  r.ok = all.imu.size() >= 25 && all.odometry.size() >= 12 && ticks(true) > 0 && ticks(false) > 0;
+  r.ok = all.imu.size() >= 25 && all.odometry.size() >= 12 && ticks(true) > 0 && ticks(false) > 0 &&
+         g.ok;
   r.message = DeviceTestPage::tr(
-                  "board %1, protocol %2, firmware %3, state %4; in %5 s at 13 / 16 rpm: "
-                  "%6 IMU and %7 odometry samples, wheels %8 / %9 ticks")
+                  "board %1, protocol %2, firmware %3, state %4; driven %5 s at 13 / 16 rpm: "
+                  "%6 IMU and %7 odometry samples, wheels %8 / %9 ticks; %10")
                   .arg(QString::fromStdString(board.value("id", std::string("?"))))
                   .arg(board.value("protocol_version", 0))
                   .arg(QString::fromStdString(board.value("firmware", std::string("?"))))
                   .arg(boardState(status.value("state", std::string("?"))))
-                  .arg(l.toString(drive_s, 'f', 1))
+                  .arg(l.toString(driven_s, 'f', 2))
                   .arg(all.imu.size())
                   .arg(all.odometry.size())
                   .arg(ticks(true))
-                  .arg(ticks(false));
+                  .arg(ticks(false))
+                  .arg(gravityText(g, l));
   return r;
 }
 }  // namespace
@@ -97,8 +126,10 @@ TestResult testSerialBoard(const std::string& port, const QLocale& l, const Prog
 DeviceTestPage::DeviceTestPage(DeviceCheckWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Device tests"));
   setSubTitle(
-      tr("Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot "
-         "board's wheels turn for half a second."));
+      tr("Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot's "
+         "wheels turn for half a second at 13 / 16 rpm, and its accelerometer must read gravity "
+         "within %1 m/s².")
+          .arg(locale().toString(kGravityToleranceMps2, 'f', 2)));
   tasks_ = new TaskRunner(this);
   auto* layout = new QVBoxLayout(this);
   table_ = new QTableWidget(0, 3, this);
@@ -176,34 +207,49 @@ void DeviceTestPage::initializePage() {
                      : DeviceTestPage::tr("no depth frame arrived");
           } else if (d.kind == DeviceEntry::SimSensor) {
             needSim();
-            const auto& imu = simulation->imu().samples;
-            const double span = imu.size() > 1 ? imu.back().t - imu.front().t : 0.0;
-            r.ok = imu.size() > 10 && span > 0;
-            r.message =
-                r.ok ? DeviceTestPage::tr("%1 IMU samples at %2 Hz, |g| = %3 m/s², field %4 µT")
-                           .arg(imu.size())
-                           .arg(l.toString((imu.size() - 1) / span, 'f', 1))
-                           .arg(l.toString(imu.front().accel.norm(), 'f', 2))
-                           .arg(l.toString(imu.front().mag.norm(), 'f', 1))
-                     : DeviceTestPage::tr("the sensor sent no samples");
+            // The samples of the first half second, [t0, t0 + 0.5 s), as a
+            // board streams them while its wheels turn (the simulator's run
+            // covers a whole loop); the margin keeps out the sample due at
+            // the window's end whatever the rounding of its time.
+            std::vector<ImuSample> imu;
+            for (const ImuSample& s : simulation->imu().samples)
+              if (imu.empty() || s.t < imu.front().t + kDriveS - 1e-6) imu.push_back(s);
+            const double span = kDriveS;
+            const GravityCheck g = checkGravity(imu);
+            r.ok = imu.size() > 10 && g.ok;
+            r.message = imu.size() > 10
+                            ? DeviceTestPage::tr("%1 IMU samples in %2 s (%3 Hz), %4, field %5 µT")
+                                  .arg(imu.size())
+                                  .arg(l.toString(span, 'f', 2))
+                                  .arg(l.toString(imu.size() / span, 'f', 1))
+                                  .arg(gravityText(g, l))
+                                  .arg(l.toString(imu.front().mag.norm(), 'f', 1))
+                            : DeviceTestPage::tr("the sensor sent no samples");
           } else if (d.kind == DeviceEntry::SimRobot) {
             needSim();
+            // The encoders over the first half second of the drive.
             const auto& traj = simulation->trajectory();
-            const auto& odo = traj.odometry();
-            r.ok = odo.size() > 2 && odo.back().right_ticks > odo.back().left_ticks &&
-                   odo.back().left_ticks > 0;
+            std::vector<OdometrySample> odo;
+            for (const OdometrySample& o : traj.odometry())
+              if (odo.empty() || o.t <= odo.front().t + kDriveS + 1e-6) odo.push_back(o);
+            const long long left =
+                odo.size() > 1 ? odo.back().left_ticks - odo.front().left_ticks : 0;
+            const long long right =
+                odo.size() > 1 ? odo.back().right_ticks - odo.front().right_ticks : 0;
+            const double span = odo.size() > 1 ? odo.back().t - odo.front().t : 0.0;
+            r.ok = odo.size() > 2 && right > left && left > 0;
             const auto& p = traj.params();
             r.message =
-                r.ok
-                    ? DeviceTestPage::tr(
-                          "encoders answer: %1 / %2 ticks over %3 s; circle of %4 m at %5 / %6 rpm")
-                          .arg(odo.back().left_ticks)
-                          .arg(odo.back().right_ticks)
-                          .arg(l.toString(traj.duration(), 'f', 0))
-                          .arg(l.toString(circleRadius(p.wheels, p.left_rpm, p.right_rpm), 'f', 2))
-                          .arg(p.left_rpm)
-                          .arg(p.right_rpm)
-                    : DeviceTestPage::tr("the robot did not answer");
+                r.ok ? DeviceTestPage::tr(
+                           "encoders answer: %1 / %2 ticks in %3 s at %4 / %5 rpm (a circle of %6 "
+                           "m)")
+                           .arg(left)
+                           .arg(right)
+                           .arg(l.toString(span, 'f', 2))
+                           .arg(p.left_rpm)
+                           .arg(p.right_rpm)
+                           .arg(l.toString(circleRadius(p.wheels, p.left_rpm, p.right_rpm), 'f', 2))
+                     : DeviceTestPage::tr("the robot did not answer");
           } else if (d.kind == DeviceEntry::SerialBoard) {
             try {
               r = testSerialBoard(d.port.toStdString(), l, progress);

@@ -20,6 +20,7 @@
 #include "widgets/task_status.h"
 #include "widgets/view3d.h"
 #include "widgets/wizards/hausdorff_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -53,6 +54,7 @@ HausdorffAlignPage::HausdorffAlignPage(HausdorffWizard* wizard)
   ml->addWidget(refine_);
   left->addWidget(modes);
   align_ = new QPushButton(tr("Align"), this);
+  padButton(align_);
   align_->setObjectName(QStringLiteral("alignButton"));
   left->addWidget(align_);
   result_ = new QLabel(this);
@@ -82,6 +84,7 @@ HausdorffAlignPage::HausdorffAlignPage(HausdorffWizard* wizard)
   auto* pairButtons = new QVBoxLayout();
   pairButtons->addWidget(pairs_);
   auto* clear = new QPushButton(tr("Clear pairs"), pairs_box_);
+  padButton(clear);
   pairButtons->addWidget(clear);
   pl->addWidget(pick_a_, 1);
   pl->addWidget(pick_b_, 1);

@@ -47,8 +47,7 @@ HausdorffPickPage::HausdorffPickPage(HausdorffWizard* wizard)
   auto* bRow = new QHBoxLayout();
   bRow->addWidget(b_, 1);
   auto* open = new QPushButton(tr("Open reference file…"), meshes);
-  // A little wider than its text (Fusion draws the text to the button's edges).
-  open->setMinimumWidth(open->sizeHint().width() + 2 * open->fontMetrics().averageCharWidth());
+  padButton(open);
   bRow->addWidget(open);
   form->addRow(tr("Mesh (A, sampled):"), a_);
   form->addRow(tr("Reference (B):"), bRow);

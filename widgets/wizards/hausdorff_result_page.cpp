@@ -27,6 +27,7 @@
 #include "widgets/task_status.h"
 #include "widgets/view3d.h"
 #include "widgets/wizards/hausdorff_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -63,7 +64,9 @@ HausdorffResultPage::HausdorffResultPage(HausdorffWizard* wizard)
   side->addWidget(status_);
   auto* buttons = new QHBoxLayout();
   again_ = new QPushButton(tr("Compute again"), this);
+  padButton(again_);
   export_ = new QPushButton(tr("Export report…"), this);
+  padButton(export_);
   export_->setObjectName(QStringLiteral("exportReport"));
   buttons->addWidget(again_);
   buttons->addStretch(1);

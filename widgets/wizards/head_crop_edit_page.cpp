@@ -125,8 +125,11 @@ HeadCropEditPage::HeadCropEditPage(HeadCropWizard* wizard) : QWizardPage(wizard)
   alignFormLabels({pf, rf});
   auto* buttons = new QHBoxLayout();
   auto* undo = new QPushButton(tr("Undo"), this);
+  padButton(undo);
   auto* redo = new QPushButton(tr("Redo"), this);
+  padButton(redo);
   auto* reset = new QPushButton(tr("Reset"), this);
+  padButton(reset);
   undo->setObjectName(QStringLiteral("cropUndo"));
   reset->setObjectName(QStringLiteral("cropReset"));
   buttons->addWidget(undo);
@@ -306,6 +309,12 @@ void HeadCropEditPage::recrop() {
           const Eigen::Vector2d grow = (0.25 * (hi - lo)).cwiseMax(Eigen::Vector2d::Constant(0.02));
           footprint_lo_ = lo - grow;
           footprint_hi_ = hi + grow;
+          // The same margin in height: the prism's walls are drawn that far
+          // above and below the kept part, not to its real bottom and top,
+          // which may lie far off (the seated bust depth is 300 mm).
+          const double grow_z = std::max(0.25 * (foot.max.z() - foot.min.z()), 0.02);
+          drawn_z_lo_ = foot.min.z() - grow_z;
+          drawn_z_hi_ = foot.max.z() + grow_z;
           have_footprint_ = true;
         }
         view_->setOverlayMesh(QStringLiteral("kept"), out.world, QColor(225, 185, 150));
@@ -314,6 +323,7 @@ void HeadCropEditPage::recrop() {
           frame_camera_ = false;
           view_->frameBox(kept_bounds_);
         }
+        keepInView();
         view_->render();
         const QLocale loc = locale();
         // Two strings for the two English forms (no translator picks them in English).
@@ -340,32 +350,60 @@ void HeadCropEditPage::showSelection() {
   const Selection sel = adjustedSelection(*s.automatic, s.adjustment);
   const Eigen::Isometry3d W = sel.worldFromPlane();
   const Eigen::Vector2d lo = footprint_lo_, hi = footprint_hi_;
+  drawn_bounds_ = AxisBox{};
   // The plane: the patch under (or over) the kept part, not the whole plane.
   auto quad = std::make_shared<TriangleMesh>();
   for (const auto& q : {Eigen::Vector2d(lo.x(), lo.y()), Eigen::Vector2d(hi.x(), lo.y()),
                         Eigen::Vector2d(hi.x(), hi.y()), Eigen::Vector2d(lo.x(), hi.y())})
     quad->vertices.push_back((W * Eigen::Vector3d(q.x(), q.y(), 0)).cast<float>());
   quad->faces = {Vec3i(0, 1, 2), Vec3i(0, 2, 3)};
+  for (const auto& v : quad->vertices)
+    drawn_bounds_.extend(v.cast<double>());
   view_->setOverlayMesh(QStringLiteral("plane"), quad, QColor(70, 140, 230), 0.35);
   // The prism as it really is (its bottom and top heights), its polygon
   // clipped to the same patch: a wall far outside the view is not drawn.
   const std::vector<Eigen::Vector2d> poly = clipToBox(sel.polygon, lo, hi);
+  // Heights clipped to the kept part's surroundings: a ring is drawn only
+  // where the prism really has its bottom or top, the walls up to the clip.
+  const double zb = std::clamp(sel.bottom_m, drawn_z_lo_, drawn_z_hi_);
+  const double zt = std::clamp(sel.top_m, drawn_z_lo_, drawn_z_hi_);
+  std::vector<double> rings;
+  if (sel.bottom_m == zb) rings.push_back(zb);
+  if (sel.top_m == zt) rings.push_back(zt);
   std::vector<std::pair<Vec3d, Vec3d>> lines;
   const std::size_t n = poly.size();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& a = poly[i];
     const auto& b = poly[(i + 1) % n];
-    for (double z : {sel.bottom_m, sel.top_m})
+    for (double z : rings)
       lines.emplace_back(W * Eigen::Vector3d(a.x(), a.y(), z),
                          W * Eigen::Vector3d(b.x(), b.y(), z));
-    lines.emplace_back(W * Eigen::Vector3d(a.x(), a.y(), sel.bottom_m),
-                       W * Eigen::Vector3d(a.x(), a.y(), sel.top_m));
+    if (zt > zb)
+      lines.emplace_back(W * Eigen::Vector3d(a.x(), a.y(), zb),
+                         W * Eigen::Vector3d(a.x(), a.y(), zt));
+  }
+  for (const auto& [a, b] : lines) {
+    drawn_bounds_.extend(a);
+    drawn_bounds_.extend(b);
   }
   if (lines.empty())
     view_->removeOverlay(QStringLiteral("prism"));
   else
     view_->setOverlayLines(QStringLiteral("prism"), lines, QColor(255, 200, 60), 2.0);
   view_->render();
+}
+
+void HeadCropEditPage::keepInView() {
+  AxisBox all = kept_bounds_;
+  if (!drawn_bounds_.empty()) {
+    all.extend(drawn_bounds_.min);
+    all.extend(drawn_bounds_.max);
+  }
+  if (all.empty()) return;
+  // Reframed only when something left the view, so an orbit the technician
+  // chose stays while the edit keeps everything in sight.
+  const QRectF view(QPointF(0, 0), QSizeF(view_->size()));
+  if (!view.contains(view_->projectedBox(all))) view_->frameBox(all);
 }
 
 }  // namespace headscan::studio

@@ -44,6 +44,9 @@ class HeadCropEditPage : public QWizardPage {
   /// The kept part's box in the world frame (what the camera is framed on);
   /// empty before the first crop.
   const AxisBox& keptBounds() const { return kept_bounds_; }
+  /// World box of the plane patch and prism wireframe as drawn (clipped to
+  /// the kept part's surroundings); the view keeps it and the kept part in sight.
+  const AxisBox& drawnSelectionBounds() const { return drawn_bounds_; }
   /// The prism's heights as the spin boxes show them: millimetres above the
   /// plane (negative below it), the automatic value plus the adjustment.
   QDoubleSpinBox* bottomSpin() const { return bottom_; }
@@ -52,6 +55,8 @@ class HeadCropEditPage : public QWizardPage {
  private:
   void recrop();
   void showSelection();
+  /// Reframes the view when the kept part or the drawn selection left it.
+  void keepInView();
   void syncSpins();
 
   HeadCropWizard* wizard_;
@@ -75,6 +80,9 @@ class HeadCropEditPage : public QWizardPage {
   // plane and the prism are drawn within it, not over the whole camera loop.
   Eigen::Vector2d footprint_lo_ = Eigen::Vector2d::Zero(), footprint_hi_ = Eigen::Vector2d::Zero();
   bool have_footprint_ = false;
+  // The kept part's height range in the plane frame, grown like the footprint.
+  double drawn_z_lo_ = 0, drawn_z_hi_ = 0;
+  AxisBox drawn_bounds_;       // world frame
   bool frame_camera_ = false;  // frame the view on the next crop's kept part
   friend class HeadCropWizard;
 };

@@ -14,11 +14,13 @@
 #include "devices/sim/simulator.h"
 #include "engine/core/error.h"
 #include "engine/fusion/hardware_pose.h"
+#include "engine/fusion/hardware_pose_stream.h"
 #include "engine/fusion/kinect_fusion.h"
 #include "engine/fusion/tsdf_volume.h"
 #include "widgets/log_widget.h"
 #include "widgets/task_runner.h"
 #include "widgets/wizards/live_scan_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -106,11 +108,13 @@ LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), 
   status_->setWordWrap(true);
   status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   start_ = new QPushButton(tr("Start"), this);
+  padButton(start_);
   start_->setObjectName(QStringLiteral("startScan"));
   stop_ = new QPushButton(tr("Stop and build the mesh"), this);
+  padButton(stop_);
   stop_->setObjectName(QStringLiteral("stopScan"));
   stop_->setEnabled(false);
-  // Buttons as wide as their text, whatever the language.
+  // Buttons as wide as their text and its margins (padButton), whatever the language.
   for (QPushButton* b : {start_, stop_})
     b->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   bar->addWidget(tracking_);
@@ -188,14 +192,15 @@ bool LiveScanRunPage::start() {
                                        subject.source);
         sim::SimulatedKinect camera(simulation);
         // The board's streams as the simulator records them; a live robot
-        // delivers the same samples over its serial link as time passes.
+        // delivers the same samples over its serial link as time passes,
+        // and each is fed once to the running causal estimator.
         const SessionManifest manifest = simulation.manifest();
         const std::vector<ImuSample>& board_imu = simulation.imu().samples;
         const std::vector<OdometrySample>& board_odometry = simulation.trajectory().odometry();
-        std::vector<ImuSample> imu;
-        std::vector<OdometrySample> odometry;
         fusion::HardwarePoseOptions hardware_options;
         hardware_options.mode = fusion::HardwarePoseMode::Causal;
+        fusion::HardwarePoseStream hardware(manifest, hardware_options);
+        std::size_t imu_in = 0, odometry_in = 0;
         fusion::FusionParams params;
         params.volume.resolution = settings.resolution;
         params.volume.voxel_size_m = settings.voxel_mm / 1000.0;
@@ -224,20 +229,23 @@ bool LiveScanRunPage::start() {
           // The simulator's truth is taken off the frame before anything else sees it.
           const std::optional<Pose> truth = std::move(frame->ground_truth);
           frame->ground_truth.reset();
-          while (imu.size() < board_imu.size() && board_imu[imu.size()].t <= frame->t)
-            imu.push_back(board_imu[imu.size()]);
-          while (odometry.size() < board_odometry.size() &&
-                 board_odometry[odometry.size()].t <= frame->t)
-            odometry.push_back(board_odometry[odometry.size()]);
-          const fusion::HardwarePoseEstimator hardware(manifest, imu, odometry, hardware_options);
+          QElapsedTimer hardware_clock;
+          hardware_clock.start();
+          for (; imu_in < board_imu.size() && board_imu[imu_in].t <= frame->t; ++imu_in)
+            hardware.addImu(board_imu[imu_in]);
+          for (; odometry_in < board_odometry.size() && board_odometry[odometry_in].t <= frame->t;
+               ++odometry_in)
+            hardware.addOdometry(board_odometry[odometry_in]);
           const std::optional<Pose> hardware_pose = hardware.poseAt(frame->t);
+          const double hardware_ms = hardware_clock.nsecsElapsed() * 1e-6;
           const fusion::FrameResult r = kf.processFrame(frame->depth, hardware_pose, frame->index);
           ++done;
           ScanFrameLog entry;
           entry.index = frame->index;
           entry.t = frame->t;
-          entry.imu_samples = imu.size();
-          entry.odometry_samples = odometry.size();
+          entry.imu_samples = imu_in;
+          entry.odometry_samples = odometry_in;
+          entry.hardware_ms = hardware_ms;
           entry.hardware = hardware_pose;
           entry.fused = r.pose;
           entry.truth = truth;

@@ -47,6 +47,7 @@ struct ScanFrameLog {
   double t = 0;                 // the frame's time (session clock)
   std::size_t imu_samples = 0;  // IMU samples received by then (a prefix of the board's)
   std::size_t odometry_samples = 0;
+  double hardware_ms = 0;         // feeding the new samples and asking the pose (processor-bound)
   std::optional<Pose> hardware;   // the hardware pose fed to KinectFusion (none: not yet)
   Pose fused = Pose::Identity();  // the pose KinectFusion used
   std::optional<Pose> truth;      // the simulator's, kept apart (never fed to the fusion)

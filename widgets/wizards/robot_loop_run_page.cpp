@@ -17,6 +17,7 @@
 #include "widgets/task_runner.h"
 #include "widgets/task_status.h"
 #include "widgets/wizards/robot_loop_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
 
@@ -131,10 +132,13 @@ RobotLoopRunPage::RobotLoopRunPage(RobotLoopWizard* wizard) : QWizardPage(wizard
   layout->addWidget(plot_, 1);
   auto* side = new QVBoxLayout();
   start_ = new QPushButton(tr("Start"), this);
+  padButton(start_);
   start_->setObjectName(QStringLiteral("startRobot"));
   stop_ = new QPushButton(tr("Stop"), this);
+  padButton(stop_);
   stop_->setObjectName(QStringLiteral("stopRobot"));
   estop_button_ = new QPushButton(tr("EMERGENCY STOP"), this);
+  padButton(estop_button_);
   estop_button_->setObjectName(QStringLiteral("emergencyStop"));
   estop_button_->setStyleSheet(QStringLiteral(
       "QPushButton { background: #c0392b; color: white; font-weight: bold; padding: 10px; }"
@@ -209,7 +213,9 @@ void RobotLoopRunPage::cleanupPage() {
 }
 
 bool RobotLoopRunPage::isComplete() const {
-  return phase_ == Phase::Stopped || phase_ == Phase::Closed || phase_ == Phase::Emergency;
+  // Not after an emergency stop: the run was cut short by a fault, not
+  // stopped by the technician, so its partial loop is no loop to keep.
+  return phase_ == Phase::Stopped || phase_ == Phase::Closed;
 }
 
 double RobotLoopRunPage::loopPeriod() const {
@@ -276,7 +282,12 @@ void RobotLoopRunPage::emergencyStop() {
   timer_.stop();
   tasks_->cancel();
   setPhase(Phase::Emergency);
-  closure_->setText(tr("EMERGENCY STOP: motors off. Close the wizard to reset."));
+  // Nor can Back lead to a fresh start: the setup page would reset the run
+  // as if nothing had happened. The wizard must be closed.
+  if (QAbstractButton* back = wizard_->button(QWizard::BackButton)) back->setEnabled(false);
+  closure_->setText(
+      tr("EMERGENCY STOP: motors off. This run cannot be finished: Cancel closes the wizard "
+         "and resets the robot."));
   closure_->setStyleSheet(
       QStringLiteral("QLabel { color: white; background: #c0392b; padding: 6px; }"));
   wizard_->context().log->warning(

@@ -9,7 +9,8 @@
 // Phases and their buttons: before the start only Start; while running
 // Stop and the emergency stop; stopped, Start (resume) and Finish; once the
 // loop closed, Start (drive it again) and Finish; after an emergency stop
-// only Finish or Cancel (the motors stay off until the wizard is closed).
+// only Cancel (the motors stay off until the wizard is closed; a partial
+// loop cut short by the emergency stop cannot be finished).
 
 #include <QPointF>
 #include <QTimer>

@@ -24,16 +24,9 @@
 #include "widgets/task_status.h"
 #include "widgets/view3d.h"
 #include "widgets/wizards/scale_wizard.h"
+#include "widgets/wizards/wizards.h"
 
 namespace headscan::studio {
-
-namespace {
-/// A button a little wider than its text (Fusion draws the text to the edges).
-void roomyButton(QPushButton* b) {
-  b->setMinimumWidth(b->sizeHint().width() + 2 * b->fontMetrics().averageCharWidth());
-}
-
-}  // namespace
 
 void ElidedPathLabel::setPath(const QString& path) {
   path_ = path;
@@ -80,7 +73,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   path_ = new ElidedPathLabel(fileBox);
   path_->setObjectName(QStringLiteral("stlPath"));
   auto* browse = new QPushButton(tr("Browse…"), fileBox);
-  roomyButton(browse);
+  padButton(browse);
   auto* browseRow = new QHBoxLayout();
   browseRow->addStretch(1);
   browseRow->addWidget(browse);
@@ -88,6 +81,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   ff->addLayout(browseRow);
   side->addWidget(fileBox);
   write_ = new QPushButton(tr("Make printable and write STL"), this);
+  padButton(write_);
   write_->setObjectName(QStringLiteral("writeStl"));
   side->addWidget(write_);
   result_ = new QLabel(this);
@@ -98,6 +92,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   auto* sliceBox = new QGroupBox(tr("Slice and send"), this);
   auto* sf = new QFormLayout(sliceBox);
   slice_ = new QPushButton(tr("Slice (PrusaSlicer)"), sliceBox);
+  padButton(slice_);
   time_ = new QLabel(sliceBox);
   time_->setWordWrap(true);
   host_ = new QComboBox(sliceBox);
@@ -105,6 +100,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   host_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   host_->setMinimumContentsLength(12);
   send_ = new QPushButton(tr("Send to printer host"), sliceBox);
+  padButton(send_);
   sf->addRow(slice_);
   sf->addRow(tr("Print time:"), time_);
   sf->addRow(tr("Host:"), host_);
@@ -163,9 +159,10 @@ void ScaleExportPage::initializePage() {
   const bool slicer = slicerAvailable();
   slice_->setToolTip(slicer ? QString() : tr("PrusaSlicer is not installed"));
   time_->setText(slicer ? tr("slice to estimate") : tr("PrusaSlicer is not installed"));
-  result_->setText(tr("Printed size (scaled model): %1\nThe printable shell is measured when it "
-                      "is written.")
-                       .arg(scaledSizeText(s.decision, locale())));
+  result_->setText(
+      tr("Printed size (scaled model): %1\n%2\nThe printable shell is measured "
+         "when it is written.")
+          .arg(scaledSizeText(s.decision, locale()), scaleFactorText(s.decision, locale())));
   // Until the shell exists the preview shows the scaled model on the bed, so
   // the page never opens on an empty view.
   if (s.mesh) {

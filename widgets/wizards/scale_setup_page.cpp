@@ -189,13 +189,15 @@ void ScaleSetupPage::update() {
     s.resolution = resolution_->value();
     const PrintableParams pp = printableParams(s);
     const double voxel = s.decision.size_mm.maxCoeff() / pp.resolution;
-    size_->setText(tr("Printed size (scaled model): %1").arg(size));
+    size_->setText(tr("Printed size (scaled model): %1").arg(size) + QLatin1Char('\n') +
+                   scaleFactorText(s.decision, loc));
     size_note_->setText(
         tr("The printable shell of the next page is %1 mm lower (its base is cut flat) and "
            "within a voxel (%2 mm) of this size otherwise.")
             .arg(loc.toString(pp.base_cut, 'f', 1), loc.toString(voxel, 'f', 2)));
   } else {
-    size_->setText(tr("Too large for this printer: %1").arg(size));
+    size_->setText(tr("Too large for this printer: %1").arg(size) + QLatin1Char('\n') +
+                   scaleFactorText(s.decision, loc));
     size_note_->clear();
   }
   size_->setStyleSheet(ok_ ? QString() : QStringLiteral("color: #c0392b"));

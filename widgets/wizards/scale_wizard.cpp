@@ -53,10 +53,14 @@ PrintableParams printableParams(const ScaleState& state) {
 
 QString scaledSizeText(const ScaleDecision& d, const QLocale& locale) {
   const QString size =
-      ScaleWizard::tr("%1 × %2 × %3 mm (scale %4)")
+      ScaleWizard::tr("%1 × %2 × %3 mm")
           .arg(locale.toString(d.size_mm.x(), 'f', 1), locale.toString(d.size_mm.y(), 'f', 1),
-               locale.toString(d.size_mm.z(), 'f', 1), locale.toString(d.factor, 'f', 4));
+               locale.toString(d.size_mm.z(), 'f', 1));
   return d.rotate_90 ? ScaleWizard::tr("%1, turned 90°").arg(size) : size;
+}
+
+QString scaleFactorText(const ScaleDecision& d, const QLocale& locale) {
+  return ScaleWizard::tr("Scale: %1").arg(locale.toString(d.factor, 'f', 4));
 }
 
 ScaleWizard::ScaleWizard(const StudioContext& context, QWidget* parent)

@@ -73,9 +73,12 @@ std::vector<std::pair<Vec3d, Vec3d>> buildVolumeEdges(const Eigen::Vector3d& vol
 /// print size (the engine's defaults are metres, the shell is millimetres).
 PrintableParams printableParams(const ScaleState& state);
 
-/// "226,6 × 132,6 × 246,0 mm (scale 0,5515)" written in `locale`, with
-/// ", turned 90°" when the decision turns the model: the scaled model's box,
-/// before the shell is built.
+/// "226,6 × 132,6 × 246,0 mm" written in `locale`, with ", turned 90°" when
+/// the decision turns the model: the scaled model's box, before the shell
+/// is built.
 QString scaledSizeText(const ScaleDecision& decision, const QLocale& locale);
+/// "Scale: 0,5515" in `locale`: shown on a line of its own, so that no
+/// language breaks a line inside it.
+QString scaleFactorText(const ScaleDecision& decision, const QLocale& locale);
 
 }  // namespace headscan::studio
