@@ -228,7 +228,7 @@
     </message>
     <message>
         <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot&apos;s wheels turn for half a second at 13 / 16 rpm, and its accelerometer must read gravity within %1 m/s².</source>
-        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13 / 16 tr/⁠min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
+        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13 / 16 tr/⁠min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
     </message>
     <message>
         <source>%1 IMU samples in %2 s (%3 Hz), %4, field %5 µT</source>
@@ -239,8 +239,8 @@
         <translation>les codeurs répondent : %1 / %2 impulsions en %3 s à %4 / %5 tr/min (un cercle de %6 m)</translation>
     </message>
     <message>
-        <source>|g| = %1&#xa0;m/s², expected %2 ± %3</source>
-        <translation>|g| = %1 m/s², attendu %2 ± %3</translation>
+        <source>|g|&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
+        <translation>|g| = %1 m/s², attendu %2 ± %3</translation>
     </message>
 </context>
 <context>
@@ -1536,6 +1536,10 @@
     <message>
         <source>There is no wizard named %1.</source>
         <translation>Il n’y a pas d’assistant nommé %1.</translation>
+    </message>
+    <message>
+        <source>%1 failed (details in the log)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
