@@ -265,7 +265,7 @@ void HardwarePoseEstimator::buildCausal(const SessionManifest& manifest,
   planar_ = false;
   HardwarePoseStream stream(manifest, o);
   stream.assign(imu, odo);
-  HardwarePoseStream::State st = stream.state();
+  HardwarePoseStream::State st = stream.takeState();
   attitude_.reserve(st.attitude.size());
   for (std::size_t i = 0; i < st.attitude.size(); ++i)
     attitude_.push_back({st.attitude_t[i], st.attitude[i]});

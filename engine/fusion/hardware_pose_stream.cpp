@@ -72,6 +72,14 @@ void HardwarePoseStream::restart() {
   s_run_ = scale_ = 1.0;
   scale_sigma_ = travelled_ = 0;
   if (!running_) return;
+  // One allocation each (a loop is 13,000 IMU samples: growing by doubling
+  // and the page faults cost more than the filter).
+  imu_t_.reserve(ni);
+  raw_.reserve(ni);
+  att_.reserve(ni);
+  for (auto* v : {&odo_t_, &dist_, &psi_odo_, &psi_imu_, &psi_w_, &lp_, &corr_})
+    v->reserve(no);
+  base_.reserve(no);
 
   Rm_ = rig_.T_base_camera.linear();
   // Up in the camera frame on a flat floor: the mount's, whatever the heading.
@@ -301,27 +309,33 @@ std::optional<Pose> HardwarePoseStream::poseAt(double t_frame) const {
   return out;
 }
 
-HardwarePoseStream::State HardwarePoseStream::state() const {
+HardwarePoseStream::State HardwarePoseStream::takeState() {
   State s;
-  if (!running_) return s;
-  materialise();
-  s.attitude_t = imu_t_;
-  s.attitude = att_;
-  for (const Base& b : base_) {
-    s.base_t.push_back(b.t);
-    s.base_position.push_back(b.position);
-    s.base_distance.push_back(b.distance);
+  if (running_) {
+    materialise();
+    s.calibration.standstill_s = standstill_s_;
+    s.calibration.gyro_bias_radps = gyro_bias0_;
+    s.calibration.accel_bias_mps2 = bias_;
+    s.calibration.odometry_scale = scale_;
+    s.calibration.hard_iron_ut = hard_iron_;
+    s.calibration.hard_iron_source = hard_iron_source_;
+    s.calibration.turns = std::fabs(psi_odo_.back()) / (2 * M_PI);
+    s.driven_s = res_t_;
+    s.scale_sigma = scale_sigma_;
+    s.attitude_t = std::move(imu_t_);
+    s.attitude = std::move(att_);
+    s.base_t.reserve(base_.size());
+    s.base_position.reserve(base_.size());
+    s.base_distance.reserve(base_.size());
+    for (const Base& b : base_) {
+      s.base_t.push_back(b.t);
+      s.base_position.push_back(b.position);
+      s.base_distance.push_back(b.distance);
+    }
   }
-  s.calibration.standstill_s = standstill_s_;
-  s.calibration.gyro_bias_radps = gyro_bias0_;
-  s.calibration.accel_bias_mps2 = bias_;
-  s.calibration.odometry_scale = scale_;
-  s.calibration.hard_iron_ut = hard_iron_;
-  s.calibration.hard_iron_source = hard_iron_source_;
-  s.calibration.turns = std::fabs(psi_odo_.back()) / (2 * M_PI);
-  s.driven_s = res_t_;
-  s.scale_sigma = scale_sigma_;
-  drop();
+  imu_.clear();
+  odo_.clear();
+  restart();
   return s;
 }
 

@@ -61,7 +61,7 @@ class HardwarePoseStream {
   bool settled() const { return settled_; }
 
   /// Everything HardwarePoseEstimator keeps in Causal mode, for all samples
-  /// so far (only when running()).
+  /// so far (empty unless running()).
   struct State {
     std::vector<double> attitude_t;              // IMU sample times
     std::vector<Eigen::Quaterniond> attitude;    // R_world_camera, heading-corrected
@@ -72,7 +72,9 @@ class HardwarePoseStream {
     double driven_s = 0;     // seconds of driving the accelerometer offset was learnt over
     double scale_sigma = 0;  // 1-sigma of the last slip scale (0 before the robot moved)
   };
-  State state() const;
+  /// The State, moved out: the stream is left empty (no samples), as after
+  /// construction. What the batch estimator takes.
+  State takeState();
 
  private:
   struct Base {
