@@ -48,6 +48,8 @@ nlohmann::json FusionParams::toJson() const {
                {"prior_sigma_rotation_deg", pose.prior_sigma_rotation_deg},
                {"prior_sigma_translation_m", pose.prior_sigma_translation_m},
                {"prior_sigma_scale", pose.prior_sigma_scale},
+               {"absolute_prior_scale", pose.absolute_prior_scale},
+               {"absolute_prior_tilt", pose.absolute_prior_tilt},
                {"icp_weight", pose.icp_weight},
                {"hardware_weight", pose.hardware_weight},
                {"mode", toString(pose.mode)}};
@@ -133,6 +135,8 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(q, "prior_sigma_rotation_deg", p.pose.prior_sigma_rotation_deg, source, "pose");
     readField(q, "prior_sigma_translation_m", p.pose.prior_sigma_translation_m, source, "pose");
     readField(q, "prior_sigma_scale", p.pose.prior_sigma_scale, source, "pose");
+    readField(q, "absolute_prior_scale", p.pose.absolute_prior_scale, source, "pose");
+    readField(q, "absolute_prior_tilt", p.pose.absolute_prior_tilt, source, "pose");
     readField(q, "icp_weight", p.pose.icp_weight, source, "pose");
     readField(q, "hardware_weight", p.pose.hardware_weight, source, "pose");
     std::string mode = toString(p.pose.mode);
@@ -186,6 +190,8 @@ std::string FusionParams::validate() const {
     why << "pose.prior_sigma_rotation_deg and pose.prior_sigma_translation_m must be positive";
   else if (!(pose.prior_sigma_scale >= 0) || !std::isfinite(pose.prior_sigma_scale))
     why << "pose.prior_sigma_scale " << pose.prior_sigma_scale << " must be finite and >= 0";
+  else if (!(pose.absolute_prior_scale >= 0) || !std::isfinite(pose.absolute_prior_scale))
+    why << "pose.absolute_prior_scale " << pose.absolute_prior_scale << " must be finite and >= 0";
   else if (!(loss.min_inlier_ratio >= 0 && loss.min_inlier_ratio <= 1) ||
            !(loss.min_valid_fraction >= 0 && loss.min_valid_fraction <= 1))
     why << "loss ratios must be in [0, 1]";

@@ -99,6 +99,20 @@ struct PoseFusionParams {
   /// above (0 = always the fixed ones). The fixed sigmas stay for callers
   /// without an error model (the live wizard, tests).
   double prior_sigma_scale = 1.0;
+  /// A second term in ICP's normal equations, towards the hardware's
+  /// ABSOLUTE pose (compass heading, accelerometer tilt and odometry, which
+  /// do not drift) with its absolute per-axis sigmas
+  /// (HardwarePoseEstimator::sigmaAt) times this factor; 0 = off. The
+  /// motion prior alone lets the hardware motion's bias (its distance
+  /// against its heading) accumulate round a near-round head; this bounds
+  /// it (docs/fusion.md "Tracking round the head"). Needs the motion prior
+  /// (prior_in_icp) and an error model (reconstruct passes sigmaAt).
+  double absolute_prior_scale = 0.3;
+  /// Whether that absolute term also holds the tilt (rotation about the
+  /// world's horizontal axes). Off: the hardware's tilt error is a constant
+  /// bias (the floor's curvature inside the loop), which the anchor would
+  /// impose every frame; heading and position are anchored either way.
+  bool absolute_prior_tilt = false;
   /// The blend after ICP (the paper's 0.8 ICP / 0.2 hardware; a mode, not the
   /// default: blending the absolute hardware pose pulls the model off its surface).
   double icp_weight = 1.0;

@@ -131,7 +131,8 @@ void priorTerm(const IcpPrior& prior, const Pose& T, Mat6& info, Vec6& e) {
 }  // namespace
 
 IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, const Pose& initial,
-                            const IcpParams& params, const IcpPrior* prior) {
+                            const IcpParams& params, const IcpPrior* prior,
+                            const IcpPrior* anchor) {
   IcpResult result;
   result.pose = initial;
   Pose T = initial;
@@ -168,10 +169,11 @@ IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, c
           A(i, j) = A(j, i) = s.ata[k++] * inv_var;
         b[i] = s.atb[i] * inv_var;
       }
-      if (prior) {
+      for (const IcpPrior* term : {prior, anchor}) {
+        if (!term) continue;
         Mat6 info;
         Vec6 e;
-        priorTerm(*prior, T, info, e);
+        priorTerm(*term, T, info, e);
         A += info;
         b += info * e;
       }

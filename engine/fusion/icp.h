@@ -38,7 +38,8 @@ struct ModelView {
 /// A Gaussian prior on the frame's pose for MAP ICP: `pose` (T_world_camera)
 /// with per-WORLD-axis standard deviations of the rotation about the camera
 /// centre (radians) and of the camera centre's position (metres), as
-/// `HardwareMotion::sigma` gives them. Precondition: every sigma > 0.
+/// `HardwareMotion::sigma` gives them. Precondition: every sigma > 0; an
+/// infinite sigma gives that axis no information.
 struct IcpPrior {
   Pose pose = Pose::Identity();
   Eigen::Vector3d sigma_rotation_rad = Eigen::Vector3d::Constant(0.005);
@@ -51,9 +52,17 @@ struct IcpPrior {
 /// (Gauss-Newton on the left-multiplied update; rho = Huber with
 /// params.huber_delta_m, Lambda the prior's information): the surface fixes
 /// what it constrains, the prior what it leaves free, so a degenerate
-/// system (a plane, a near-round head) is still solved. Pure function of its
-/// inputs; parallel inside.
+/// system (a plane, a near-round head) is still solved. `anchor` (optional)
+/// is a second Gaussian term of the same form, added to the same normal
+/// equations: the hardware's ABSOLUTE pose with its absolute sigmas
+/// (HardwarePoseEstimator::sigmaAt), where `prior` is the last pose moved
+/// by the hardware's motion. A prior on the motion alone lets a bias of that
+/// motion (odometry distance against gyro heading) accumulate in the
+/// directions the surface leaves free; the anchor bounds it there by the
+/// compass heading, the accelerometer tilt and the odometry height, which do
+/// not drift. Pure function of its inputs; parallel inside.
 IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, const Pose& initial,
-                            const IcpParams& params, const IcpPrior* prior = nullptr);
+                            const IcpParams& params, const IcpPrior* prior = nullptr,
+                            const IcpPrior* anchor = nullptr);
 
 }  // namespace headscan::fusion

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <sstream>
 
 #include "engine/core/error.h"
@@ -88,7 +89,8 @@ Pose KinectFusion::predictPose(const std::optional<Pose>& hw) const {
 
 FrameResult KinectFusion::processFrame(const DepthImage& depth,
                                        const std::optional<Pose>& hardware_pose_in, int frame_index,
-                                       const std::optional<PoseSigma>& hardware_motion_sigma) {
+                                       const std::optional<PoseSigma>& hardware_motion_sigma,
+                                       const std::optional<PoseSigma>& hardware_pose_sigma) {
   FrameResult out;
   out.record.frame = frame_index;
   std::optional<Pose> hw;
@@ -146,8 +148,32 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
         }
       }
       const bool use_prior = hw && prev_hw_ && params_.pose.prior_in_icp;
-      icp =
-          alignFrameToModel(pyramid_, model, prior, params_.icp, use_prior ? &map_prior : nullptr);
+      // The absolute hardware pose as a second term: what the motion prior
+      // lets accumulate (the motion's own bias) it pulls back.
+      IcpPrior anchor;
+      bool use_anchor = false;
+      const double abs_scale = params_.pose.absolute_prior_scale;
+      if (use_prior && hardware_pose_sigma && abs_scale > 0) {
+        const Eigen::Vector3d r = abs_scale * hardware_pose_sigma->rotation_rad;
+        const Eigen::Vector3d t = abs_scale * hardware_pose_sigma->translation_m;
+        if (r.allFinite() && t.allFinite() && r.minCoeff() > 0 && t.minCoeff() > 0) {
+          anchor.pose = *hw;
+          anchor.sigma_rotation_rad = r;
+          anchor.sigma_translation_m = t;
+          // The hardware's tilt error is a constant bias (the floor's
+          // curvature inside the loop, which the accelerometer cannot tell
+          // from its offset: 0.3 degree of camera pitch on the simulator's
+          // floor) that an anchor on the tilt imposes every frame (measured:
+          // docs/fusion.md "Tracking round the head"); the motion prior holds
+          // the tilt from frame to frame.
+          if (!params_.pose.absolute_prior_tilt)
+            anchor.sigma_rotation_rad.head<2>().setConstant(
+                std::numeric_limits<double>::infinity());
+          use_anchor = true;
+        }
+      }
+      icp = alignFrameToModel(pyramid_, model, prior, params_.icp, use_prior ? &map_prior : nullptr,
+                              use_anchor ? &anchor : nullptr);
     }
     out.timings.icp_ms = msSince(t0);
     out.record.icp_residual_m = icp.rms_residual_m;

@@ -68,9 +68,16 @@ class KinectFusion {
   /// with params.pose.prior_sigma_scale > 0 it sets the MAP prior's
   /// information instead of the fixed prior sigmas. Sigmas that are not
   /// finite and positive are ignored (the fixed ones are used).
+  /// `hardware_pose_sigma` (optional) is the 1-sigma per world axis of
+  /// `hardware_pose` itself (HardwarePoseEstimator::sigmaAt): with
+  /// params.pose.absolute_prior_scale > 0 and the motion prior on, ICP is
+  /// also pulled towards the absolute hardware pose with that information
+  /// (IcpPrior `anchor` of alignFrameToModel); without it, or with sigmas
+  /// that are not finite and positive, there is no such term.
   FrameResult processFrame(const DepthImage& depth, const std::optional<Pose>& hardware_pose,
                            int frame_index,
-                           const std::optional<PoseSigma>& hardware_motion_sigma = std::nullopt);
+                           const std::optional<PoseSigma>& hardware_motion_sigma = std::nullopt,
+                           const std::optional<PoseSigma>& hardware_pose_sigma = std::nullopt);
 
   /// Fuses one frame at a pose given from outside (no tracking): with the
   /// ground-truth poses this measures the floor that the volume, the sensor

@@ -224,7 +224,8 @@ ReconstructionResult reconstructSession(
       std::optional<PoseSigma> motion_sigma;
       if (prev_hw_t)
         if (auto m = hardware.motionBetween(*prev_hw_t, rec.t)) motion_sigma = m->sigma;
-      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index, motion_sigma);
+      r = kf.processFrame(depth, hardware.poseAt(rec.t), rec.index, motion_sigma,
+                          hardware.sigmaAt(rec.t));
       prev_hw_t = rec.t;
     }
     out.tracking.push_back(r.record);

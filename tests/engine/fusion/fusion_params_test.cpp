@@ -31,6 +31,8 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.pose.prior_in_icp = false;
   p.pose.prior_sigma_translation_m = 0.01;
   p.pose.prior_sigma_scale = 1.5;
+  p.pose.absolute_prior_scale = 0.7;
+  p.pose.absolute_prior_tilt = true;
   p.icp.huber_delta_m = 0.004;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
@@ -59,6 +61,12 @@ TEST(FusionParams, BadFieldsNameTheField) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("pose.prior_sigma_scale"), std::string::npos);
+  }
+  try {
+    FusionParams::fromJson({{"pose", {{"absolute_prior_scale", -0.1}}}}, "m");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pose.absolute_prior_scale"), std::string::npos);
   }
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"icp_weight", 0}, {"hardware_weight", 0}}}}, "m"),
                InputError);

@@ -215,5 +215,74 @@ TEST(KinectFusion, HardwareMotionSigmasSetThePriorsWeight) {
               exact_err * 1000, fixed_err * 1000);
 }
 
+// The hardware motion as ICP's only prior lets that motion's bias
+// accumulate where the surface says nothing. A ball on a plane, orbited
+// about its axis, is blind to the orbit itself (rotation about the axis);
+// the hardware's heading is right but its odometry 1 % short (the circle
+// 1 % smaller: the slip the scale calibration leaves), so every frame
+// the motion prior's translation says "1 % less" while its rotation says
+// "all of it", and the estimate slides along the circle. The absolute
+// hardware pose as a second term (absolute_prior_scale, with the absolute
+// sigmas sigmaAt gives: heading 0.3 degree, tilt 0.1, position 1 cm) bounds
+// the slide (2.6 mm after 30 frames, levelling off); without it the slide
+// grows every frame (7.9 mm, linear).
+TEST(KinectFusion, AbsoluteHardwarePriorBoundsTheMotionPriorsDrift) {
+  test::Scene scene;
+  scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0});
+  scene.spheres.push_back({{0.0, 0.0, 0.12}, 0.1});
+  const CameraIntrinsics K = test::testCamera();
+  auto truth = [](int i) { return test::orbitPose(i * 0.05, 0.8, 0.3); };
+  // Odometry 1 % short with the right heading: a circle 1 % smaller
+  // through the same start.
+  auto hardware = [&](int i) {
+    Pose hw = truth(i);
+    const Eigen::Vector3d start = truth(0).translation();
+    hw.translation() = start + 0.99 * (hw.translation() - start);
+    return hw;
+  };
+  PoseSigma motion;
+  motion.rotation_rad = Eigen::Vector3d::Constant(0.05 * M_PI / 180);
+  motion.translation_m = Eigen::Vector3d::Constant(0.0005);
+  PoseSigma absolute;
+  absolute.rotation_rad = Eigen::Vector3d(0.1, 0.1, 0.3) * M_PI / 180;
+  absolute.translation_m = Eigen::Vector3d(0.02, 0.02, 0.003);
+  // The largest error along the orbit (the camera's position error along
+  // the circle's tangent) over the run, metres.
+  auto run = [&](const FusionParams& p, int frames, int* lost) {
+    KinectFusion kf(p, K);
+    kf.setInitialPose(truth(0));
+    double worst = 0;
+    *lost = 0;
+    for (int i = 0; i < frames; ++i) {
+      const FrameResult r =
+          kf.processFrame(scene.render(K, truth(i)), hardware(i), i,
+                          i > 0 ? std::optional<PoseSigma>(motion) : std::nullopt, absolute);
+      *lost += r.record.state == TrackingState::Lost;
+      const Eigen::Vector3d c = truth(i).translation();
+      const Eigen::Vector3d tangent = Eigen::Vector3d(-c.y(), c.x(), 0).normalized();
+      worst = std::max(worst, std::fabs((r.pose.translation() - c).dot(tangent)));
+    }
+    return worst;
+  };
+  FusionParams p = testParams();
+  p.volume.origin_m = volumeOriginForCentre(p.volume, {0, 0, 0.12});
+  FusionParams motion_only = p;
+  motion_only.pose.absolute_prior_scale = 0;
+  int lost = 0;
+  const int frames = 30;
+  const double drift = run(motion_only, frames, &lost);
+  EXPECT_EQ(lost, 0);
+  EXPECT_GT(drift, 0.005) << "the motion prior alone did not slide: the scene does not test it";
+  const double anchored = run(p, frames, &lost);
+  EXPECT_EQ(lost, 0);
+  EXPECT_GT(p.pose.absolute_prior_scale, 0) << "the default has no absolute prior";
+  EXPECT_LT(anchored, 0.5 * drift);
+  EXPECT_LT(anchored, 0.0035);
+  std::printf(
+      "largest error along the orbit: motion prior only %.2f mm, with the absolute prior "
+      "%.2f mm\n",
+      drift * 1000, anchored * 1000);
+}
+
 }  // namespace
 }  // namespace headscan::fusion
