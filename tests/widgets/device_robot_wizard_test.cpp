@@ -86,8 +86,10 @@ class DeviceRobotWizardTest : public QObject {
     // test, not of the simulator's whole loop: about 50 IMU samples, and
     // 13 rpm of 663-pulse wheels give about 72 pulses in 0.5 s.
     const QString sensor = w->testPage()->table()->item(1, 2)->text();
-    QVERIFY2(sensor.startsWith(QStringLiteral("50 IMU samples in 0.50 s (100.0 Hz)")), qPrintable(sensor));
-    QVERIFY2(sensor.contains(QStringLiteral("expected 9.81 ± 1.20")), qPrintable(sensor));
+    QVERIFY2(sensor.startsWith(QStringLiteral("50 IMU samples in 0.50 s (100.0 Hz)")),
+             qPrintable(sensor));
+    QVERIFY2(sensor.contains(QString::fromUtf8("expected 9.81\u00a0±\u00a01.20")),
+             qPrintable(sensor));
     const QString robot = w->testPage()->table()->item(2, 2)->text();
     QVERIFY2(robot.contains(QStringLiteral("ticks in 0.50 s")), qPrintable(robot));
     const QStringList ticks = robot.section(QLatin1Char(':'), 1)
@@ -155,7 +157,8 @@ class DeviceRobotWizardTest : public QObject {
     const QString details = w->testPage()->table()->item(0, 2)->text();
     // Half of gravity plus the emulated chip's own 0 g offset (40 mg per axis).
     const QRegularExpressionMatch g =
-        QRegularExpression(QStringLiteral("\\|g\\| = ([0-9.]+)[\\x{00a0} ]m/s²")).match(details);
+        QRegularExpression(QStringLiteral("\\|g\\|\\x{00a0}=\\x{00a0}([0-9.]+)\\x{00a0}m/s²"))
+            .match(details);
     QVERIFY2(g.hasMatch(), qPrintable(details));
     QVERIFY2(g.captured(1).toDouble() < kStandardGravityMps2 - kGravityToleranceMps2,
              qPrintable(details));
