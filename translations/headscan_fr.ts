@@ -239,8 +239,8 @@
         <translation>les codeurs répondent : %1 / %2 impulsions en %3 s à %4 / %5 tr/min (un cercle de %6 m)</translation>
     </message>
     <message>
-        <source>|g|&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
-        <translation>|g| = %1 m/s², attendu %2 ± %3</translation>
+        <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
+        <translation>|⁠g|⁠ = %1 m/s², attendu %2 ± %3</translation>
     </message>
 </context>
 <context>

@@ -237,8 +237,8 @@
         <translation>编码器有响应：以 %4 / %5 转/分在 %3 秒内 %1 / %2 个脉冲（圆半径 %6 米）</translation>
     </message>
     <message>
-        <source>|g|&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
-        <translation>|g| = %1 m/s²，应为 %2 ± %3</translation>
+        <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
+        <translation>|⁠g|⁠ = %1 m/s²，应为 %2 ± %3</translation>
     </message>
 </context>
 <context>
