@@ -157,7 +157,8 @@ class DeviceRobotWizardTest : public QObject {
     const QString details = w->testPage()->table()->item(0, 2)->text();
     // Half of gravity plus the emulated chip's own 0 g offset (40 mg per axis).
     const QRegularExpressionMatch g =
-        QRegularExpression(QStringLiteral("\\|g\\|\\x{00a0}=\\x{00a0}([0-9.]+)\\x{00a0}m/s²"))
+        QRegularExpression(
+            QStringLiteral("\\|\\x{2060}g\\|\\x{2060}\\x{00a0}=\\x{00a0}([0-9.]+)\\x{00a0}m/s²"))
             .match(details);
     QVERIFY2(g.hasMatch(), qPrintable(details));
     QVERIFY2(g.captured(1).toDouble() < kStandardGravityMps2 - kGravityToleranceMps2,
