@@ -128,16 +128,16 @@
             <numerusform>%n ports série qui peuvent être une carte de robot.</numerusform>
         </translation>
     </message>
-    <message>
-        <source>USB could not be enumerated (%1). %2 The simulated devices are always offered.</source>
-        <translation>L&apos;USB n&apos;a pas pu être énuméré (%1). %2 Les appareils simulés sont toujours proposés.</translation>
-    </message>
     <message numerus="yes">
         <source>%n USB device(s) found, %1 of them known to headscan. %2</source>
         <translation>
             <numerusform>%n appareil USB trouvé, %1 connu de headscan. %2</numerusform>
             <numerusform>%n appareils USB trouvés, dont %1 connus de headscan. %2</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>USB could not be enumerated: %1. %2 The simulated devices are always offered.</source>
+        <translation>L&apos;USB n&apos;a pas pu être énuméré : %1. %2 Les appareils simulés sont toujours proposés.</translation>
     </message>
 </context>
 <context>

@@ -127,15 +127,15 @@
             <numerusform>%n 个可能是机器人主板的串口。</numerusform>
         </translation>
     </message>
-    <message>
-        <source>USB could not be enumerated (%1). %2 The simulated devices are always offered.</source>
-        <translation>无法枚举 USB（%1）。%2 模拟设备始终可用。</translation>
-    </message>
     <message numerus="yes">
         <source>%n USB device(s) found, %1 of them known to headscan. %2</source>
         <translation>
             <numerusform>找到 %n 个 USB 设备，其中 %1 个为 headscan 所知。%2</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>USB could not be enumerated: %1. %2 The simulated devices are always offered.</source>
+        <translation>无法枚举 USB：%1。%2 模拟设备始终可用。</translation>
     </message>
 </context>
 <context>
