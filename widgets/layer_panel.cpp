@@ -31,7 +31,14 @@ QIcon swatch(const QColor& c, bool vertex_colours) {
   }
   p.setPen(QColor(60, 60, 60));
   p.drawRect(1, 1, 13, 13);
-  return QIcon(pm);
+  p.end();
+  // The same pixmap when selected: the style's selected tint greyed the
+  // swatch of the current layer, whose colour is the one looked for.
+  QIcon icon;
+  icon.addPixmap(pm, QIcon::Normal);
+  icon.addPixmap(pm, QIcon::Selected);
+  icon.addPixmap(pm, QIcon::Active);
+  return icon;
 }
 }  // namespace
 

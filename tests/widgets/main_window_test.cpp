@@ -507,6 +507,12 @@ class MainWindowTest : public QObject {
     // The bust's properties are shown (and checked for clipping by eye).
     for (int id : doc()->ids())
       if (doc()->find(id)->name == QStringLiteral("Procedural bust")) doc()->setCurrentLayer(id);
+    QVERIFY(QTest::qWaitFor(
+        [this] {
+          return w_->propertiesPanel()->value(QStringLiteral("watertight")) !=
+                 PropertiesPanel::tr("computing…");
+        },
+        30000));
     w_->view()->resetCamera();
     const QImage en = test::saveScreenshot(w_.get(), QStringLiteral("main-window"));
     QCOMPARE(en.size(), QSize(1280, 800) * w_->devicePixelRatio());
