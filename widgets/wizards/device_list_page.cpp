@@ -196,7 +196,8 @@ void DeviceListPage::rescan() {
         const QString ports =
             tr("%n serial port(s) that may be a robot board.", nullptr, int(found.ports.size()));
         if (!scan.error.isEmpty())
-          note_->setText(tr("USB could not be enumerated (%1). %2 The simulated devices are "
+          // The reason says its own details in parentheses: not inside another pair.
+          note_->setText(tr("USB could not be enumerated: %1. %2 The simulated devices are "
                             "always offered.")
                              .arg(scan.error, ports));
         else
