@@ -81,12 +81,9 @@ void expectSamePose(const std::optional<Pose>& a, const std::optional<Pose>& b, 
 // Feeds both streams up to each frame time (as the live scan does), and
 // compares the stream's pose with a batch built on the samples so far,
 // at the frame time and at a few times around it.
-void compareAlong(const Streams& s, double frame_period_s, int every) {
-  const HardwarePoseOptions options = [] {
-    HardwarePoseOptions o;
-    o.mode = HardwarePoseMode::Causal;
-    return o;
-  }();
+void compareAlong(const Streams& s, double frame_period_s, int every,
+                  HardwarePoseOptions options = {}) {
+  options.mode = HardwarePoseMode::Causal;
   HardwarePoseStream stream(s.manifest, options);
   std::vector<ImuSample> imu;
   std::vector<OdometrySample> odo;
@@ -122,6 +119,20 @@ TEST(HardwarePoseStream, EqualsTheBatchCausalEstimatorFrameByFrame) {
 TEST(HardwarePoseStream, EqualsTheBatchAfterAStandstill) {
   // Frame times that fall between and on samples, after 1.5 s standing still.
   compareAlong(withStandstill(simulated(2, 12.0), 1.5), 0.0137, 23);
+}
+
+TEST(HardwarePoseStream, EqualsTheBatchWithoutHeadingBlendOrCompass) {
+  // The options that turn stages off: no heading blend (the IMU's heading
+  // alone), no compass, no accelerometer-offset prior.
+  HardwarePoseOptions no_blend;
+  no_blend.heading_odometry_tau_s = 0;
+  compareAlong(simulated(5, 8.0), 0.05, 5, no_blend);
+  HardwarePoseOptions no_mag;
+  no_mag.filter.use_mag = false;
+  no_mag.accel_bias_prior_mg = 0;
+  Streams s = simulated(6, 8.0);
+  s.manifest.sensor["imu"]["accel"].erase("bias_sigma_mg");
+  compareAlong(s, 0.05, 5, no_mag);
 }
 
 TEST(HardwarePoseStream, EqualsTheBatchSampleBySample) {
