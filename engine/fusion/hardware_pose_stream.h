@@ -49,6 +49,8 @@ class HardwarePoseStream {
 
   /// The causal pose at depth-clock time `t_frame` from the samples so far;
   /// nothing when no pose is available (see HardwarePoseEstimator::poseAt).
+  /// Not safe to call from two threads at once on one stream: it appends
+  /// its provisional tail to the running state and drops it again.
   std::optional<Pose> poseAt(double t_frame) const;
 
   std::size_t imuCount() const { return imu_.size(); }
