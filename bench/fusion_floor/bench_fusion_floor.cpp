@@ -21,6 +21,8 @@
 // subject's base); the default 0.005 is the metric's own cut, < 0 keeps all.
 // --params: FusionParams fields (the session JSON's form) over the defaults;
 // --tsdf: TsdfOptions fields over theirs, e.g. '{"mesh_min_weight": 2}'.
+// --edge-keep K: removeDepthEdges' keep_smooth (0: both sides of every step
+// dropped; default: the pipeline's).
 // Load-independent figures except the CPU ms/frame of integration.
 
 #include <algorithm>
@@ -145,6 +147,7 @@ struct Options {
   fs::path csv_dir;
   fusion::TsdfOptions tsdf;
   double support_cut_m = 0.005;  // the metric's own; < 0: off
+  double edge_keep = -1;         // removeDepthEdges' keep_smooth; < 0: its default
 };
 
 fusion::TsdfOptions tsdfOptions(const std::string& text) {
@@ -156,6 +159,9 @@ fusion::TsdfOptions tsdfOptions(const std::string& text) {
   o.mesh_min_weight = j.value("mesh_min_weight", o.mesh_min_weight);
   o.normal_radius_px = j.value("normal_radius_px", o.normal_radius_px);
   o.mesh_max_gradient = j.value("mesh_max_gradient", o.mesh_max_gradient);
+  o.mesh_near_voxels = j.value("mesh_near_voxels", o.mesh_near_voxels);
+  o.mesh_min_near_samples = j.value("mesh_min_near_samples", o.mesh_min_near_samples);
+  o.mesh_max_view_angle_deg = j.value("mesh_max_view_angle_deg", o.mesh_max_view_angle_deg);
   return o;
 }
 
@@ -188,7 +194,11 @@ void diagnose(const Session& s, const Options& opt) {
       continue;
     const double c0 = cpuMs();
     fusion::depthToMetres(depth[i], metres);
-    fusion::removeDepthEdges(metres, static_cast<float>(params.filter.edge_jump_per_m), kept);
+    if (opt.edge_keep >= 0)
+      fusion::removeDepthEdges(metres, static_cast<float>(params.filter.edge_jump_per_m), kept,
+                               static_cast<float>(opt.edge_keep));
+    else
+      fusion::removeDepthEdges(metres, static_cast<float>(params.filter.edge_jump_per_m), kept);
     volume.integrate(kept, cam, *gt);
     cpu.push_back(cpuMs() - c0);
   }
@@ -421,6 +431,8 @@ int main(int argc, char** argv) {
       opt.clusters = std::atoi(argv[++i]);
     } else if (a == "--support-cut" && more) {
       opt.support_cut_m = std::atof(argv[++i]);
+    } else if (a == "--edge-keep" && more) {
+      opt.edge_keep = std::atof(argv[++i]);
     } else if (a == "--tsdf" && more) {
       opt.tsdf = tsdfOptions(argv[++i]);
     } else if (a == "--csv" && more) {
@@ -428,8 +440,8 @@ int main(int argc, char** argv) {
     } else {
       std::cerr
           << "usage: bench_fusion_floor --session DIR [--session DIR ...] [--frames N] "
-             "[--params JSON] [--tsdf JSON] [--support-cut M] [--worst FRACTION] [--clusters N] "
-             "[--csv DIR]\n";
+             "[--params JSON] [--tsdf JSON] [--edge-keep K] [--support-cut M] [--worst FRACTION] "
+             "[--clusters N] [--csv DIR]\n";
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }

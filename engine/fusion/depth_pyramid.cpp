@@ -26,7 +26,7 @@ int depthToMetres(const DepthImage& raw, DepthMap& out) {
   return valid;
 }
 
-void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out) {
+void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth) {
   out.resize(in.width, in.height);
   const int W = in.width, H = in.height;
   if (!(jump_per_m > 0)) {
@@ -36,20 +36,32 @@ void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out) {
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       const float* r = in.row(v);
-      const float* up = v > 0 ? in.row(v - 1) : nullptr;
-      const float* dn = v + 1 < H ? in.row(v + 1) : nullptr;
       float* o = out.row(v);
       for (int u = 0; u < W; ++u) {
         const float d = r[u];
         o[u] = d;
         if (!(d > 0)) continue;
         const float lim = jump_per_m * d;
+        const float tol = keep_smooth * lim;
         // A missing neighbour is no edge: holes come from grazing angles and
         // range limits, and the surface next to them is fine.
         const auto jumps = [&](float n) { return n > 0 && std::fabs(n - d) > lim; };
-        if ((u > 0 && jumps(r[u - 1])) || (u + 1 < W && jumps(r[u + 1])) || (up && jumps(up[u])) ||
-            (dn && jumps(dn[u])))
-          o[u] = 0.0f;
+        const auto at = [&](int uu, int vv) {
+          return uu >= 0 && vv >= 0 && uu < W && vv < H ? in.row(vv)[uu] : 0.0f;
+        };
+        // Per axis: 0 no jump, 1 kept by the far side's line, -1 dropped.
+        const auto axis = [&](int du, int dv) {
+          const float a = at(u - du, v - dv), b = at(u + du, v + dv);
+          const bool ja = jumps(a), jb = jumps(b);
+          if (!ja && !jb) return 0;
+          if ((ja && jb) || !(tol > 0)) return -1;
+          // The side away from the jump: two pixels, no jump, on one line with d.
+          const int s = ja ? 1 : -1;
+          const float c1 = at(u + s * du, v + s * dv), c2 = at(u + 2 * s * du, v + 2 * s * dv);
+          if (!(c1 > 0) || !(c2 > 0) || jumps(c1)) return -1;
+          return std::fabs(d - (2.0f * c1 - c2)) <= tol ? 1 : -1;
+        };
+        if (axis(1, 0) < 0 || axis(0, 1) < 0) o[u] = 0.0f;
       }
     }
   });

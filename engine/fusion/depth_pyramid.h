@@ -13,13 +13,25 @@ namespace headscan::fusion {
 /// image's intrinsics become 0 (no measurement). Returns the number of valid pixels.
 int depthToMetres(const DepthImage& raw, DepthMap& out);
 
-/// Drops the pixels on either side of a depth discontinuity: a pixel whose
-/// 4-neighbour differs by more than `jump_per_m` x its depth. Time-of-flight
+/// Drops flying pixels at depth discontinuities: a pixel whose 4-neighbour
+/// differs by more than `jump_per_m` x its depth (a jump) is dropped unless
+/// it continues the surface on the side away from the jump. Time-of-flight
 /// cameras mix foreground and background at such edges (flying pixels:
-/// Fankhauser et al. 2015, Corti et al. 2016), and the foreground's rim is
-/// seen at grazing incidence, the noisiest measurement; both would be fused
-/// as surface. `out` may not alias `in`. jump_per_m <= 0 copies.
-void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out);
+/// Fankhauser et al. 2015, Corti et al. 2016): the mixed depth lies between
+/// the two surfaces, on neither, and would be fused as surface.
+/// With `keep_smooth` > 0 a pixel with a jump on one side only (per image
+/// axis) is kept when its two pixels on the other side exist, do not jump,
+/// and predict it by linear extrapolation within keep_smooth x jump_per_m x
+/// its depth: a clean return on the near or far side of an occlusion edge
+/// (a mix lies off both lines). A jump on both sides of an axis drops it.
+/// keep_smooth = 0 (the default) drops every pixel next to a jump, both
+/// sides of the step. 1 (tolerance = the jump threshold) lowered the
+/// ground-truth-pose floor's truth-to-reconstruction max but raised the
+/// tracked bust's ATE 1.13 -> 1.41 mm (docs/fusion.md, "Where the max error
+/// comes from", 5.), so it is not the default.
+/// `out` may not alias `in`. jump_per_m <= 0 copies.
+void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out,
+                      float keep_smooth = 0.0f);
 
 /// Edge-preserving bilateral filter (Tomasi & Manduchi 1998). Missing pixels
 /// stay missing and do not contribute; neighbours farther than 3 sigma_depth

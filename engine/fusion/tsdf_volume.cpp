@@ -35,12 +35,13 @@ TsdfVolume::TsdfVolume(const VolumeParams& params, const TsdfOptions& options)
 void TsdfVolume::reset() {
   std::fill(voxels_.begin(), voxels_.end(), Voxel{});
   std::fill(observed_.begin(), observed_.end(), 0);
+  std::fill(near_.begin(), near_.end(), NearVoxel{});
   frame_bricks_.clear();
 }
 
 std::size_t TsdfVolume::memoryBytes() const {
-  return voxels_.size() * sizeof(Voxel) + observed_.size() * 2 +
-         frame_bricks_.capacity() * sizeof(int);
+  return voxels_.size() * sizeof(Voxel) + near_.capacity() * sizeof(NearVoxel) +
+         observed_.size() * 2 + frame_bricks_.capacity() * sizeof(int);
 }
 
 int TsdfVolume::observedBrickCount() const {
@@ -194,6 +195,9 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
 }
 
 void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose& T) {
+  const bool track_near = options_.mesh_near_voxels > 0;
+  // Once, when the option first asks for it: never per frame.
+  if (track_near && near_.size() != voxels_.size()) near_.assign(voxels_.size(), NearVoxel{});
   computePixelWeights(depth, K);
   markBricks(depth, K, T);
   // Camera coordinates of voxel centres: p_c = R^T (origin + vs * i - t).
@@ -211,6 +215,11 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
   const float* dep = depth.data.data();
   const int nb = nb_, n = n_;
   Voxel* vox = voxels_.data();
+  NearVoxel* near = track_near ? near_.data() : nullptr;
+  const float near_m = static_cast<float>(options_.mesh_near_voxels) * vs_;
+  // Camera axes in world coordinates (rows of R^T): the world direction of
+  // a camera-frame ray pc is R pc.
+  const Eigen::Matrix3f Rw = T.linear().cast<float>();
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, frame_bricks_.size(), 4),
       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -222,8 +231,9 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
             for (int y = y0; y < y0 + kBrick; ++y) {
               const Eigen::Vector3f row = base + dx * static_cast<float>(x0) +
                                           dy * static_cast<float>(y) + dz * static_cast<float>(z);
-              Voxel* vrow =
-                  vox + static_cast<std::size_t>(n) * (y + static_cast<std::size_t>(n) * z);
+              const std::size_t row0 =
+                  static_cast<std::size_t>(n) * (y + static_cast<std::size_t>(n) * z);
+              Voxel* vrow = vox + row0;
               for (int i = 0; i < kBrick; ++i) {
                 const Eigen::Vector3f pc = row + dx * static_cast<float>(i);
                 if (pc.z() <= 0) continue;
@@ -239,11 +249,32 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
                 if (!tsdfSample(sdf, inv_mu, f)) continue;
                 Voxel& cell = vrow[x0 + i];
                 cell = updateVoxel(cell, f, max_w, pw[pix]);
+                // One brick per task, so no other thread writes this record.
+                if (near && std::fabs(sdf) <= near_m) {
+                  NearVoxel& c = near[row0 + x0 + i];
+                  if (c.hits == 255) continue;
+                  ++c.hits;
+                  // The mean ray of the first 32 near samples: enough to tell
+                  // front from back, and most near samples then cost one add.
+                  if (c.hits <= 32) {
+                    const Eigen::Vector3f dw = Rw * (pc * (127.0f / pc.norm()));
+                    const float a = 1.0f / static_cast<float>(c.hits);
+                    for (int k = 0; k < 3; ++k)
+                      c.dir[k] = static_cast<std::int8_t>(std::lrintf(
+                          std::clamp(c.dir[k] + a * (dw[k] - c.dir[k]), -127.0f, 127.0f)));
+                  }
+                }
               }
             }
           }
         }
       });
+}
+
+Eigen::Vector3f TsdfVolume::nearViewDirection(int x, int y, int z) const {
+  if (near_.empty()) return Eigen::Vector3f::Zero();
+  const NearVoxel& c = near_[index(x, y, z)];
+  return Eigen::Vector3f(c.dir[0], c.dir[1], c.dir[2]) * (1.0f / 127.0f);
 }
 
 bool TsdfVolume::sampleGrid(const Eigen::Vector3f& g, float& f) const {
@@ -414,6 +445,68 @@ void TsdfVolume::exportGrid(std::vector<float>& sdf_m, std::vector<std::uint8_t>
       }
     }
   });
+  if (options_.mesh_near_voxels > 0) {
+    // Keep a voxel only when a measured-near voxel lies in its 3 x 3 x 3
+    // neighbourhood: then every cell with a measured-near corner keeps all
+    // 8 corners. With the direction test that voxel's mean ray must also
+    // meet the surface here (the TSDF gradient, pointing to free space) from
+    // the front. Read straight from near_ (the whole volume), so voxels just
+    // outside the exported box count too; judged on the unchanged mask.
+    const int need = std::max(1, options_.mesh_min_near_samples);
+    const bool by_dir = options_.mesh_max_view_angle_deg > 0;
+    const float cos_view =
+        static_cast<float>(std::cos(options_.mesh_max_view_angle_deg * M_PI / 180.0));
+    const std::vector<std::uint8_t> was = valid;
+    const int nx = dims.x(), ny = dims.y(), nz = dims.z();
+    const std::size_t sy = static_cast<std::size_t>(nx), sz = sy * ny;
+    tbb::parallel_for(0, nz, [&](int z) {
+      const int gz = v0.z() + z;
+      for (int y = 0; y < ny; ++y) {
+        const int gy = v0.y() + y;
+        for (int x = 0; x < nx; ++x) {
+          const std::size_t i = x + sy * y + sz * z;
+          if (!was[i]) continue;
+          const int gx = v0.x() + x;
+          // The surface normal here, when the TSDF has a gradient (none in
+          // flat carved space, where any near voxel will do).
+          Eigen::Vector3f g = Eigen::Vector3f::Zero();
+          if (by_dir) {
+            const int c[3] = {x, y, z};
+            const int lim[3] = {nx, ny, nz};
+            const std::size_t st[3] = {1, sy, sz};
+            for (int a = 0; a < 3; ++a) {
+              const bool lo = c[a] > 0 && was[i - st[a]];
+              const bool hi = c[a] + 1 < lim[a] && was[i + st[a]];
+              if (lo && hi)
+                g[a] = 0.5f * (sdf_m[i + st[a]] - sdf_m[i - st[a]]);
+              else if (hi)
+                g[a] = sdf_m[i + st[a]] - sdf_m[i];
+              else if (lo)
+                g[a] = sdf_m[i] - sdf_m[i - st[a]];
+            }
+          }
+          const float gn = g.norm();
+          const bool judge = by_dir && gn > 0.1f * vs_;
+          bool found = false;
+          for (int c = std::max(0, gz - 1); c <= std::min(n_ - 1, gz + 1) && !found; ++c)
+            for (int b = std::max(0, gy - 1); b <= std::min(n_ - 1, gy + 1) && !found; ++b)
+              for (int a = std::max(0, gx - 1); a <= std::min(n_ - 1, gx + 1); ++a) {
+                const NearVoxel& nv = near_[index(a, b, c)];
+                if (nv.hits < need) continue;
+                if (judge) {
+                  const Eigen::Vector3f d(nv.dir[0], nv.dir[1], nv.dir[2]);
+                  const float dn = d.norm();
+                  // The ray runs against the normal: -d . g >= cos |d| |g|.
+                  if (!(dn > 0) || -d.dot(g) < cos_view * dn * gn) continue;
+                }
+                found = true;
+                break;
+              }
+          if (!found) valid[i] = 0;
+        }
+      }
+    });
+  }
   if (!(options_.mesh_max_gradient > 0)) return;
   // Steep crossings out (TsdfOptions::mesh_max_gradient), judged on the
   // unchanged mask so the order of voxels does not matter.

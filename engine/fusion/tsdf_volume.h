@@ -46,6 +46,33 @@ struct TsdfOptions {
   /// is no measured surface but where the band behind one surface meets free
   /// space carved by rays that passed it. 0: off.
   double mesh_max_gradient = 0.0;
+  /// Marching cubes meshes only surface that measurements touched (on by
+  /// default): a voxel is "measured near" when at least
+  /// `mesh_min_near_samples` of its samples had a distance |sdf| along the
+  /// ray of at most `mesh_near_voxels` voxels (a measured point lay that close
+  /// along the voxel's own ray), and a voxel is meshed only when a
+  /// measured-near voxel in its 3 x 3 x 3 neighbourhood saw the surface
+  /// there from the front (below). So every cell with a measured-near corner
+  /// is meshed. What it leaves out (docs/fusion.md, "Where the max error
+  /// comes from"): zero crossings where the band behind a surface meets
+  /// space carved by rays that passed it (under the chin, where no ray meets
+  /// the surface below 75 degrees) and the closed blobs that one stray
+  /// return makes. 0: off (every observed voxel is meshed). Costs 4 bytes a
+  /// voxel (64 MiB at 256^3, 128 MiB with the TSDF).
+  double mesh_near_voxels = 1.0;
+  /// See mesh_near_voxels: how many near samples (of any frames) make a
+  /// voxel measured near; 2 leaves out what a single return alone supports.
+  int mesh_min_near_samples = 2;
+  /// See mesh_near_voxels: a voxel is meshed only when the surface there
+  /// (its TSDF gradient, pointing to free space) and the mean ray of the near
+  /// samples of a measured-near neighbour make an angle of at most this
+  /// (degrees) with the ray reversed. A surface can only be measured from its
+  /// front, so the mean ray of the samples that measured it meets it from the
+  /// front (under 90 degrees); a crossing that every ray met from behind
+  /// (the underside of the chin, closed by the band behind its front and the
+  /// space carved below it, while every ray came from above) was never
+  /// measured. 0: no direction test.
+  double mesh_max_view_angle_deg = 90.0;
   /// Half-width (pixels) of the differences that give each pixel's normal:
   /// wider than 1 so the sensor's noise does not swamp the angle.
   int normal_radius_px = 2;
@@ -104,14 +131,25 @@ class TsdfVolume {
   /// Bricks visited by the last `integrate`.
   int lastIntegratedBricks() const { return static_cast<int>(frame_bricks_.size()); }
 
+  /// How many samples of voxel (x, y, z) lay within
+  /// TsdfOptions::mesh_near_voxels of their measured point (saturates at
+  /// 255); 0 when that option is off.
+  int nearSamples(int x, int y, int z) const {
+    return near_.empty() ? 0 : near_[index(x, y, z)].hits;
+  }
+  /// The mean world direction (not normalised; zero when none) of the rays
+  /// of the first 32 of those near samples.
+  Eigen::Vector3f nearViewDirection(int x, int y, int z) const;
+
   /// Weight of a voxel in frames at normal incidence.
   static float weightFrames(const Voxel& v) {
     return static_cast<float>(v.weight) / static_cast<float>(kWeightUnit);
   }
 
   /// A float copy of the observed region (bounding box of observed bricks) for
-  /// marching cubes: SDF in metres and a validity mask (weight > 0 and at
-  /// least TsdfOptions::mesh_min_weight).
+  /// marching cubes: SDF in metres and a validity mask (weight > 0, at
+  /// least TsdfOptions::mesh_min_weight, and near a measured-near voxel that
+  /// saw it from the front when TsdfOptions::mesh_near_voxels is on).
   /// `dims` is zero when nothing was observed.
   void exportGrid(std::vector<float>& sdf_m, std::vector<std::uint8_t>& valid,
                   Eigen::Vector3i& dims, Eigen::Vector3d& grid_origin) const;
@@ -129,6 +167,17 @@ class TsdfVolume {
   float mu_ = 0;
   Eigen::Vector3f origin_;
   std::vector<Voxel> voxels_;
+  std::size_t index(int x, int y, int z) const {
+    return static_cast<std::size_t>(x) + n_ * (static_cast<std::size_t>(y) + n_ * z);
+  }
+  // Per voxel (TsdfOptions::mesh_near_voxels): the count of near samples and the
+  // mean of their rays' world directions in units of 1/127; empty when off.
+  struct NearVoxel {
+    std::uint8_t hits = 0;
+    std::int8_t dir[3] = {0, 0, 0};
+  };
+  static_assert(sizeof(NearVoxel) == 4, "one word a voxel");
+  std::vector<NearVoxel> near_;
   std::vector<std::uint8_t> observed_;       // per brick, ever integrated
   std::vector<std::uint8_t> frame_mark_;     // per brick, scratch of one integrate call
   std::vector<int> frame_bricks_;            // bricks of the last integrate call

@@ -75,5 +75,36 @@ TEST(DepthPyramid, DepthOutsideTheCameraRangeIsDropped) {
   EXPECT_EQ(m.data[2], 0.0f);
 }
 
+// An occlusion edge: a board at 1.0 m (u < 200, tilted: depth grows 1 mm a
+// column) before a wall at 1.5 m, with one flying pixel at (200, 50) whose
+// depth lies between the two. Every pixel next to the step is dropped with
+// keep_smooth 0 (the default); with 1 the clean pixels on both sides, which
+// continue their own surfaces, are kept and the mixed one is still dropped.
+TEST(DepthPyramid, DepthEdgesDropMixedPixelsAndKeepCleanOnes) {
+  DepthMap in;
+  in.resize(400, 100);
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u)
+      in(u, v) = u < 200 ? 1.0f + 0.001f * u : 1.5f;
+  in(200, 50) = 1.25f;  // a mix of the board and the wall
+  DepthMap both, kept;
+  removeDepthEdges(in, 0.02f, both);  // the default: keep_smooth 0
+  removeDepthEdges(in, 0.02f, kept, 1.0f);
+  for (int v = 1; v < in.height - 1; ++v) {
+    if (v >= 49 && v <= 51) continue;  // beside the mixed pixel
+    EXPECT_EQ(both(199, v), 0.0f) << v;
+    EXPECT_EQ(both(200, v), 0.0f) << v;
+    EXPECT_EQ(kept(199, v), in(199, v)) << v;  // the board's rim
+    EXPECT_EQ(kept(200, v), in(200, v)) << v;  // the wall beside it
+    EXPECT_EQ(kept(100, v), in(100, v)) << v;  // away from the edge
+  }
+  EXPECT_EQ(kept(200, 50), 0.0f);  // the mix: a jump on both sides
+  EXPECT_EQ(both(200, 50), 0.0f);
+  // A pixel whose far side does not continue it (a spike) is dropped too.
+  in(100, 20) = 1.06f;
+  removeDepthEdges(in, 0.02f, kept, 1.0f);
+  EXPECT_EQ(kept(100, 20), 0.0f);
+}
+
 }  // namespace
 }  // namespace headscan::fusion

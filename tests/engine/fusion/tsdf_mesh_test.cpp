@@ -1,4 +1,5 @@
-// Marching cubes of a fused sphere: closed, area within 1 % of 4 pi r^2.
+// Marching cubes of a fused sphere: closed, area within 1 % of 4 pi r^2 (with
+// the default measured-only meshing); what that meshing leaves out.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -84,6 +85,7 @@ TEST(TsdfMesh, MinimumWeightLeavesOutWhatOneFrameAloneSaw) {
   const auto fuse = [&](double min_weight) {
     TsdfOptions opt;
     opt.mesh_min_weight = min_weight;
+    opt.mesh_near_voxels = 0.0;  // this test is about the weight alone
     TsdfVolume vol(vp, opt);
     DepthMap d;
     const int kViews = 40;
@@ -127,6 +129,128 @@ TEST(TsdfMesh, MinimumWeightLeavesOutWhatOneFrameAloneSaw) {
   EXPECT_EQ(openEdges(kept), 0);
   for (const Vec3f& p : kept.vertices)
     EXPECT_NEAR((p.cast<double>() - c).norm(), r, 0.001);
+}
+
+// Measured-only meshing (TsdfOptions::mesh_near_voxels with its sample
+// count and view-direction test) is the default; this is the mesh of every
+// observed voxel, as before it.
+TsdfOptions everyObservedVoxel() {
+  TsdfOptions o;
+  o.mesh_near_voxels = 0.0;
+  return o;
+}
+
+// The chin's case: a sphere above a floor, whose underside no camera sees
+// (a ring of views from 35 degrees above, as the robot's camera looks down
+// on the head). The
+// TSDF closes the underside where the band behind the seen surface meets
+// the space carved by the rays that pass below it; every ray met that
+// closure from behind, so measured-only meshing leaves it out, and keeps
+// the seen part (vertices on the sphere, facing the cameras).
+TEST(TsdfMesh, MeasuredOnlyLeavesOutTheCarvedUnderside) {
+  test::Scene scene;
+  const Eigen::Vector3d c(0.0, 0.0, 0.0);
+  const double r = 0.06;
+  scene.spheres.push_back({c, r});
+  // The chest below the chin: what the rays passing under it meet.
+  scene.planes.push_back({Eigen::Vector3d::UnitZ(), -0.1});
+  const CameraIntrinsics K = test::testCamera();
+  VolumeParams vp;
+  vp.resolution = 128;
+  vp.voxel_size_m = 0.002;
+  vp.truncation_m = 0.008;
+  vp.origin_m = volumeOriginForCentre(vp, c);
+  const double elevation = 35.0 * M_PI / 180.0;
+  std::vector<Eigen::Vector3d> eyes;
+  for (int k = 0; k < 36; ++k) {
+    const double phi = k * 2 * M_PI / 36;
+    eyes.push_back(c + 0.5 * Eigen::Vector3d(std::cos(elevation) * std::cos(phi),
+                                             std::cos(elevation) * std::sin(phi),
+                                             std::sin(elevation)));
+  }
+  const auto fuse = [&](const TsdfOptions& opt) {
+    TsdfVolume vol(vp, opt);
+    DepthMap d;
+    for (const Eigen::Vector3d& eye : eyes) {
+      const Pose T = lookAt(eye, c, Eigen::Vector3d::UnitZ());
+      depthToMetres(scene.render(K, T), d);
+      vol.integrate(d, PinholeF::from(K), T);
+    }
+    return extractMesh(vol);
+  };
+  // Mesh that no camera could have measured: above the floor, its surface
+  // faces away from every camera by more than 6 degrees (each camera lies
+  // behind it).
+  const auto unseen = [&](const TriangleMesh& m) {
+    int n = 0;
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+      const Eigen::Vector3d p = m.vertices[i].cast<double>();
+      if (p.z() < -0.09) continue;
+      bool front = false;
+      for (const Eigen::Vector3d& eye : eyes)
+        front = front || (eye - p).normalized().dot(m.normals[i].cast<double>()) > -0.1;
+      n += !front;
+    }
+    return n;
+  };
+  const TriangleMesh all = fuse(everyObservedVoxel());
+  ASSERT_TRUE(all.hasNormals());
+  EXPECT_GE(unseen(all), 8) << "the carved closure is meshed without the option";
+  const TriangleMesh kept = fuse(TsdfOptions{});
+  ASSERT_TRUE(kept.hasNormals());
+  EXPECT_EQ(unseen(kept), 0);
+  // The seen part stays: everything above the equator, on the sphere.
+  double above = 0;
+  for (const Vec3i& f : kept.faces) {
+    const Vec3f& p0 = kept.vertices[f[0]];
+    if (p0.z() > 0.005f)
+      above += 0.5 * (kept.vertices[f[1]] - p0).cross(kept.vertices[f[2]] - p0).norm();
+  }
+  EXPECT_GT(above, 0.95 * 2 * M_PI * r * (r - 0.005));
+  int off = 0;
+  for (const Vec3f& p : kept.vertices)
+    off += p.z() > -0.09f && std::fabs((p.cast<double>() - c).norm() - r) > 0.0015;
+  EXPECT_EQ(off, 0);
+}
+
+// A small sphere that one frame alone saw (one stray measurement's blob):
+// two near samples are needed, so it is left out.
+TEST(TsdfMesh, MeasuredOnlyLeavesOutWhatOneFrameAloneSaw) {
+  const Eigen::Vector3d c(0.0, 0.0, 0.0);
+  test::Scene big;
+  big.spheres.push_back({c, 0.06});
+  test::Scene both = big;
+  const Eigen::Vector3d stray(0.0, -0.12, 0.0);
+  both.spheres.push_back({stray, 0.015});
+  const CameraIntrinsics K = test::testCamera();
+  VolumeParams vp;
+  vp.resolution = 160;
+  vp.voxel_size_m = 0.002;
+  vp.truncation_m = 0.008;
+  vp.origin_m = volumeOriginForCentre(vp, c);
+  const auto fuse = [&](const TsdfOptions& opt) {
+    TsdfVolume vol(vp, opt);
+    DepthMap d;
+    for (int k = 0; k < 24; ++k) {
+      const double phi = k * 2 * M_PI / 24;
+      const Pose T = lookAt(c + 0.5 * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.2), c,
+                            Eigen::Vector3d::UnitZ());
+      depthToMetres(big.render(K, T), d);
+      vol.integrate(d, PinholeF::from(K), T);
+    }
+    const Pose T = lookAt(Eigen::Vector3d(0.0, -0.5, 0.0), c, Eigen::Vector3d::UnitZ());
+    depthToMetres(both.render(K, T), d);
+    vol.integrate(d, PinholeF::from(K), T);
+    return extractMesh(vol);
+  };
+  const auto nearStray = [&](const TriangleMesh& m) {
+    int n = 0;
+    for (const Vec3f& p : m.vertices)
+      n += (p.cast<double>() - stray).norm() < 0.03;
+    return n;
+  };
+  EXPECT_GT(nearStray(fuse(everyObservedVoxel())), 20);
+  EXPECT_EQ(nearStray(fuse(TsdfOptions{})), 0);
 }
 
 }  // namespace
