@@ -1,5 +1,6 @@
 #include "widgets/task_status.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -11,7 +12,7 @@
 
 namespace headscan::studio {
 
-TaskStatus::TaskStatus(TaskRunner* runner, QWidget* parent) : QWidget(parent) {
+TaskStatus::TaskStatus(TaskRunner* runner, QWidget* parent) : QWidget(parent), runner_(runner) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   label_ = new QLabel(this);
@@ -30,23 +31,42 @@ TaskStatus::TaskStatus(TaskRunner* runner, QWidget* parent) : QWidget(parent) {
   layout->addWidget(cancel_);
   hide();
   connect(cancel_, &QToolButton::clicked, runner, &TaskRunner::cancel);
-  connect(runner, &TaskRunner::started, this, [this](const QString& title) {
-    label_->setText(title);
+  connect(runner, &TaskRunner::started, this, [this](const QString&) {
+    stage_.clear();
+    cancelling_ = false;
+    showTitle();
     bar_->setValue(0);
     cancel_->setEnabled(true);
     show();
   });
-  connect(runner, &TaskRunner::progressChanged, this,
-          [this, runner](double f, const QString& stage) {
-            bar_->setValue(static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * 1000)));
-            label_->setText(stage.isEmpty() ? runner->title()
-                                            : tr("%1: %2").arg(runner->title(), stage));
-          });
+  connect(runner, &TaskRunner::progressChanged, this, [this](double f, const QString& stage) {
+    bar_->setValue(static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * 1000)));
+    stage_ = stage;
+    showTitle();
+  });
   connect(cancel_, &QToolButton::clicked, this, [this] {
     cancel_->setEnabled(false);
-    label_->setText(tr("Cancelling…"));
+    cancelling_ = true;
+    showTitle();
   });
   connect(runner, &TaskRunner::finished, this, &QWidget::hide);
+}
+
+void TaskStatus::showTitle() {
+  if (cancelling_)
+    label_->setText(tr("Cancelling…"));
+  else
+    label_->setText(stage_.isEmpty() ? runner_->title()
+                                     : tr("%1: %2").arg(runner_->title(), stage_));
+}
+
+void TaskStatus::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    cancel_->setText(tr("Cancel"));
+    cancel_->setToolTip(tr("Cancel the running task (Esc)"));
+    if (runner_->busy()) showTitle();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace headscan::studio

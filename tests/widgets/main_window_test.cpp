@@ -18,6 +18,7 @@
 #include <QTableWidget>
 #include <QThread>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QUrl>
@@ -34,6 +35,7 @@
 #include "widgets/properties_panel.h"
 #include "widgets/studio_settings.h"
 #include "widgets/task_runner.h"
+#include "widgets/task_status.h"
 #include "widgets/translations.h"
 #include "widgets/undo_commands.h"
 #include "widgets/view3d.h"
@@ -411,6 +413,31 @@ class MainWindowTest : public QObject {
     QCOMPARE(doc()->count(), layers);
     QCOMPARE(doc()->undoStack()->count(), commands);
     QVERIFY(w_->log()->lines().last().contains(QStringLiteral("unchanged")));
+  }
+
+  // The status bar's task title follows a language change while it runs.
+  void runningTaskTitleFollowsTheLanguage() {
+    auto* status = w_->findChild<TaskStatus*>();
+    QVERIFY(status);
+    QVERIFY(w_->tasks()->start(
+        TaskRunner::TitleText([] { return MainWindow::tr("Building the procedural bust"); }),
+        [](const Progress& p) -> std::function<void()> {
+          for (int i = 0; i < 600000; ++i) {
+            p.checkCancelled();
+            QThread::usleep(100);
+          }
+          return [] {};
+        }));
+    QCOMPARE(status->label()->text(), QStringLiteral("Building the procedural bust"));
+    w_->setLanguage(QStringLiteral("fr"));
+    QApplication::processEvents();
+    QCOMPARE(status->label()->text(), QStringLiteral("Construction du buste procédural"));
+    QCOMPARE(status->cancelButton()->text(), QStringLiteral("Annuler"));
+    w_->setLanguage(QStringLiteral("en"));
+    QApplication::processEvents();
+    QCOMPARE(status->label()->text(), QStringLiteral("Building the procedural bust"));
+    w_->tasks()->cancel();
+    QVERIFY(test::waitIdle(w_->tasks(), 10000));
   }
 
   void buildsTheProceduralBust() {
