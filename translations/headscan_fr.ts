@@ -79,7 +79,7 @@
     </message>
     <message>
         <source>Scan again</source>
-        <translation>Rechercher à nouveau</translation>
+        <translation>Numériser à nouveau</translation>
     </message>
     <message>
         <source>Simulated Kinect v2</source>
@@ -239,8 +239,8 @@
         <translation>les codeurs répondent : %1 / %2 impulsions en %3 s à %4 / %5 tr/min (un cercle de %6 m)</translation>
     </message>
     <message>
-        <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
-        <translation>|⁠g|⁠ = %1 m/s², attendu %2 ± %3</translation>
+        <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3&#xa0;m/s²</source>
+        <translation>|⁠g|⁠ = %1 m/s², attendu %2 ± %3 m/s²</translation>
     </message>
 </context>
 <context>
@@ -1011,6 +1011,10 @@
     <message>
         <source>Simulator truth (not used by the scan): camera position error so far %1 mm RMS.</source>
         <translation>Vérité du simulateur (non utilisée par le scan) : erreur de position de la caméra jusqu&apos;ici %1 mm RMS.</translation>
+    </message>
+    <message>
+        <source>Scan again</source>
+        <translation>Numériser à nouveau</translation>
     </message>
 </context>
 <context>
@@ -1966,10 +1970,6 @@
         <translation>Aucun hôte d&apos;impression - ajoutez-en un dans les Paramètres</translation>
     </message>
     <message>
-        <source>Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.</source>
-        <translation>Taille imprimée (coque imprimable) : %1 × %2 × %3 mm, %4 triangles.</translation>
-    </message>
-    <message>
         <source>It fits the %1.</source>
         <translation>Elle tient dans l&apos;imprimante %1.</translation>
     </message>
@@ -1992,6 +1992,10 @@ The printable shell is measured when it is written.</source>
         <translation>Taille imprimée (modèle mis à l&apos;échelle) : %1
 %2
 La coque imprimable est mesurée une fois écrite.</translation>
+    </message>
+    <message>
+        <source>Printed size (printable shell): %1 × %2 × %3 mm, %4&#xa0;triangles.</source>
+        <translation>Taille imprimée (coque imprimable) : %1 × %2 × %3 mm, %4 triangles.</translation>
     </message>
 </context>
 <context>

@@ -135,7 +135,7 @@
     </message>
     <message>
         <source>USB could not be enumerated: %1. %2 The simulated devices are always offered.</source>
-        <translation>无法枚举 USB：%1。%2 模拟设备始终可用。</translation>
+        <translation>无法枚举 USB：%1。%2模拟设备始终可用。</translation>
     </message>
 </context>
 <context>
@@ -237,8 +237,8 @@
         <translation>编码器有响应：以 %4 / %5 转/分在 %3 秒内 %1 / %2 个脉冲（圆半径 %6 米）</translation>
     </message>
     <message>
-        <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3</source>
-        <translation>|⁠g|⁠ = %1 m/s²，应为 %2 ± %3</translation>
+        <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3&#xa0;m/s²</source>
+        <translation>|⁠g|⁠ = %1 m/s²，应为 %2 ± %3 m/s²</translation>
     </message>
 </context>
 <context>
@@ -1000,6 +1000,10 @@
     <message>
         <source>Simulator truth (not used by the scan): camera position error so far %1 mm RMS.</source>
         <translation>模拟器真值（扫描未使用）：迄今相机位置误差 %1 毫米（均方根）。</translation>
+    </message>
+    <message>
+        <source>Scan again</source>
+        <translation>重新扫描</translation>
     </message>
 </context>
 <context>
@@ -1955,10 +1959,6 @@
         <translation>没有打印主机 - 请在设置中添加</translation>
     </message>
     <message>
-        <source>Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.</source>
-        <translation>打印尺寸（可打印外壳）：%1 × %2 × %3 毫米，%4 个三角形。</translation>
-    </message>
-    <message>
         <source>It fits the %1.</source>
         <translation>可以放入 %1 打印机。</translation>
     </message>
@@ -1981,6 +1981,10 @@ The printable shell is measured when it is written.</source>
         <translation>打印尺寸（缩放后的模型）：%1
 %2
 可打印外壳在写出时测量。</translation>
+    </message>
+    <message>
+        <source>Printed size (printable shell): %1 × %2 × %3 mm, %4&#xa0;triangles.</source>
+        <translation>打印尺寸（可打印外壳）：%1 × %2 × %3 毫米，%4 个三角形。</translation>
     </message>
 </context>
 <context>
