@@ -79,7 +79,7 @@
     </message>
     <message>
         <source>Scan again</source>
-        <translation>Numériser à nouveau</translation>
+        <translation>Rechercher à nouveau</translation>
     </message>
     <message>
         <source>Simulated Kinect v2</source>
