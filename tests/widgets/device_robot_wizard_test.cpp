@@ -88,7 +88,7 @@ class DeviceRobotWizardTest : public QObject {
     const QString sensor = w->testPage()->table()->item(1, 2)->text();
     QVERIFY2(sensor.startsWith(QStringLiteral("50 IMU samples in 0.50 s (100.0 Hz)")),
              qPrintable(sensor));
-    QVERIFY2(sensor.contains(QString::fromUtf8("expected 9.81\u00a0±\u00a01.20")),
+    QVERIFY2(sensor.contains(QString::fromUtf8("expected 9.81\u00a0±\u00a01.20\u00a0m/s²")),
              qPrintable(sensor));
     const QString robot = w->testPage()->table()->item(2, 2)->text();
     QVERIFY2(robot.contains(QStringLiteral("ticks in 0.50 s")), qPrintable(robot));

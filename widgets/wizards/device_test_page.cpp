@@ -51,12 +51,12 @@ QString boardState(const std::string& state) {
   return QString::fromStdString(state);
 }
 
-/// "|g| = 9.80 m/s², expected 9.81 ± 1.20", in the wizard's language (the
+/// "|g| = 9.80 m/s², expected 9.81 ± 1.20 m/s²", in the wizard's language (the
 /// figures joined to their signs and units by no-break spaces: a wrapped
 /// row keeps "|g| = 9.80 m/s²" and "9.81 ± 1.20" whole; word joiners after
 /// the bars, where a line may otherwise break).
 QString gravityText(const GravityCheck& g, const QLocale& l) {
-  return DeviceTestPage::tr("|⁠g|⁠ = %1 m/s², expected %2 ± %3")
+  return DeviceTestPage::tr("|⁠g|⁠ = %1 m/s², expected %2 ± %3 m/s²")
       .arg(l.toString(g.measured_mps2, 'f', 2), l.toString(kStandardGravityMps2, 'f', 2),
            l.toString(kGravityToleranceMps2, 'f', 2));
 }

@@ -113,7 +113,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   sideWidget->setLayout(side);
   side->setContentsMargins(0, 0, 0, 0);
   sideWidget->setMinimumWidth(fontMetrics().averageCharWidth() * 52);
-  sideWidget->setMaximumWidth(fontMetrics().averageCharWidth() * 70);
+  sideWidget->setMaximumWidth(fontMetrics().averageCharWidth() * 95);
   layout->addWidget(sideWidget);
   view_ = new View3D(this);
   view_->setObjectName(QStringLiteral("printView"));
@@ -238,7 +238,7 @@ bool ScaleExportPage::writeStl() {
         const bool fits = (size.array() <= v.array() + 1e-6).all();
         const QLocale loc = locale();
         const QString shell =
-            tr("Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.")
+            tr("Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.")
                 .arg(loc.toString(size.x(), 'f', 1), loc.toString(size.y(), 'f', 1),
                      loc.toString(size.z(), 'f', 1),
                      loc.toString(qulonglong(out.mesh->faces.size())));
