@@ -209,17 +209,26 @@ class LiveScanWizardTest : public QObject {
     QVERIFY2(run->truthLabel()->text().contains(QLatin1Char(',')),
              qPrintable(run->truthLabel()->text()));
     QVERIFY(run->stopButton()->width() >= run->stopButton()->sizeHint().width());
+    // After a scan, Start says it scans again.
+    QCOMPARE(run->startButton()->text(), QStringLiteral("Numériser à nouveau"));
     test::saveScreenshot(w, QStringLiteral("live-scan-3-done"));
     w->reject();
   }
 
   void screenshotsInFrenchAndChinese() {
-    test::saveWizardInLanguages(
-        [&] {
-          return createWizard(QStringLiteral("live-scan"), {&doc_, settings_.get(), &log_},
-                              nullptr);
-        },
-        QStringLiteral("live-scan"), 1);
+    // Page 1 with the settings the runs scan with (36 frames, 128 voxels of
+    // 4 mm), as the English capture has them.
+    struct English {
+      ~English() { installLanguage(QStringLiteral("en")); }
+    } english;
+    for (const QString& code : {QStringLiteral("fr"), QStringLiteral("zh_CN")}) {
+      QVERIFY(installLanguage(code));
+      std::unique_ptr<QWizard> holder;
+      LiveScanWizard* w = open(holder, 36);
+      QVERIFY(QTest::qWaitForWindowExposed(w));
+      QCOMPARE(w->setupPage()->framesSpin()->value(), 36);
+      test::saveScreenshot(w, QStringLiteral("live-scan-1"));
+    }
   }
 };
 

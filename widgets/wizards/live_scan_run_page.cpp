@@ -39,19 +39,39 @@ QImage depthImage(const DepthImage& d) {
 }
 
 /// The raycast model shaded by its normals against a light at the camera.
+/// A lone missed ray (a pixel between two hits across or above and below,
+/// where a ray slips between voxels of a coarse volume) takes the mean of
+/// those two, so the surface does not look pitted; anything larger stays.
 QImage modelImage(const fusion::PointMap& normals, const Pose& pose) {
   QImage img(normals.width, normals.height, QImage::Format_RGB32);
   const Eigen::Vector3f view = pose.linear().col(2).cast<float>();
+  const QRgb background = qRgb(30, 34, 40);
   for (int v = 0; v < normals.height; ++v) {
     auto* row = reinterpret_cast<QRgb*>(img.scanLine(v));
     for (int u = 0; u < normals.width; ++u) {
       const Eigen::Vector3f& n = normals(u, v);
       if (!fusion::isValid(n)) {
-        row[u] = qRgb(30, 34, 40);
+        row[u] = background;
         continue;
       }
       const float s = std::clamp(-n.dot(view), 0.0f, 1.0f);
       row[u] = qRgb(int(60 + 180 * s), int(58 + 170 * s), int(55 + 150 * s));
+    }
+  }
+  const auto hit = [&](int u, int v) { return fusion::isValid(normals(u, v)); };
+  const auto mean = [](QRgb a, QRgb b) {
+    return qRgb((qRed(a) + qRed(b)) / 2, (qGreen(a) + qGreen(b)) / 2, (qBlue(a) + qBlue(b)) / 2);
+  };
+  for (int v = 1; v + 1 < normals.height; ++v) {
+    auto* row = reinterpret_cast<QRgb*>(img.scanLine(v));
+    const auto* up = reinterpret_cast<const QRgb*>(img.constScanLine(v - 1));
+    const auto* down = reinterpret_cast<const QRgb*>(img.constScanLine(v + 1));
+    for (int u = 1; u + 1 < normals.width; ++u) {
+      if (hit(u, v)) continue;
+      if (hit(u - 1, v) && hit(u + 1, v))
+        row[u] = mean(row[u - 1], row[u + 1]);
+      else if (hit(u, v - 1) && hit(u, v + 1))
+        row[u] = mean(up[u], down[u]);
     }
   }
   return img;
@@ -86,7 +106,11 @@ LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), 
   for (QLabel* l : {depth_, model_}) {
     l->setMinimumSize(384, 318);
     l->setAlignment(Qt::AlignCenter);
-    l->setStyleSheet(QStringLiteral("background: #1e2228;"));
+    // Each letterbox the colour of its image's background (depth: the far
+    // range's grey 30, which fills most of a frame; the model: no surface),
+    // so no band shows round the image.
+    l->setStyleSheet(l == depth_ ? QStringLiteral("background: #1e1e1e;")
+                                 : QStringLiteral("background: #1e2228;"));
     l->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   }
   images->addWidget(depth_, 1, 0);
@@ -140,6 +164,8 @@ LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), 
           [this] { status_->setText(tr("Scan cancelled; nothing kept.")); });
   connect(tasks_, &TaskRunner::finished, this, [this] {
     start_->setEnabled(true);
+    // After a scan, Start scans afresh (its mesh is replaced): say so.
+    start_->setText(wizard_->mesh ? tr("Scan again") : tr("Start"));
     stop_->setEnabled(false);
     emit completeChanged();
   });
