@@ -228,7 +228,7 @@
     </message>
     <message>
         <source>Each device is asked for data: a depth frame, sensor samples, encoder counts. A robot&apos;s wheels turn for half a second at 13 / 16 rpm, and its accelerometer must read gravity within %1 m/s².</source>
-        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13 / 16 tr/⁠min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
+        <translation>Chaque appareil doit fournir des données : une image de profondeur, des mesures du capteur, les comptes des codeurs. Les roues d&apos;un robot tournent une demi-seconde à 13&#xa0;/&#xa0;16&#xa0;tr/⁠min, et son accéléromètre doit lire la pesanteur à %1 m/s² près.</translation>
     </message>
     <message>
         <source>%1 IMU samples in %2 s (%3 Hz), %4, field %5 µT</source>
@@ -240,7 +240,7 @@
     </message>
     <message>
         <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3&#xa0;m/s²</source>
-        <translation>|⁠g|⁠ = %1 m/s², attendu %2 ± %3 m/s²</translation>
+        <translation>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², attendu %2&#xa0;±&#xa0;%3&#xa0;m/s²</translation>
     </message>
 </context>
 <context>
@@ -1543,7 +1543,7 @@
     </message>
     <message>
         <source>%1 failed (details in the log)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 a échoué (détails dans le journal)</translation>
     </message>
 </context>
 <context>
@@ -1995,7 +1995,7 @@ La coque imprimable est mesurée une fois écrite.</translation>
     </message>
     <message>
         <source>Printed size (printable shell): %1 × %2 × %3 mm, %4&#xa0;triangles.</source>
-        <translation>Taille imprimée (coque imprimable) : %1 × %2 × %3 mm, %4 triangles.</translation>
+        <translation>Taille imprimée (coque imprimable) : %1 × %2 × %3 mm, %4&#xa0;triangles.</translation>
     </message>
 </context>
 <context>

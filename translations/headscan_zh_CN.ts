@@ -238,7 +238,7 @@
     </message>
     <message>
         <source>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s², expected %2&#xa0;±&#xa0;%3&#xa0;m/s²</source>
-        <translation>|⁠g|⁠ = %1 m/s²，应为 %2 ± %3 m/s²</translation>
+        <translation>|⁠g|⁠&#xa0;=&#xa0;%1&#xa0;m/s²，应为 %2&#xa0;±&#xa0;%3&#xa0;m/s²</translation>
     </message>
 </context>
 <context>
@@ -1532,7 +1532,7 @@
     </message>
     <message>
         <source>%1 failed (details in the log)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 失败（详情见日志）</translation>
     </message>
 </context>
 <context>
@@ -1984,7 +1984,7 @@ The printable shell is measured when it is written.</source>
     </message>
     <message>
         <source>Printed size (printable shell): %1 × %2 × %3 mm, %4&#xa0;triangles.</source>
-        <translation>打印尺寸（可打印外壳）：%1 × %2 × %3 毫米，%4 个三角形。</translation>
+        <translation>打印尺寸（可打印外壳）：%1 × %2 × %3 毫米，%4&#xa0;个三角形。</translation>
     </message>
 </context>
 <context>
