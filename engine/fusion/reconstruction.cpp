@@ -189,7 +189,6 @@ ReconstructionResult reconstructSession(
 
   KinectFusion kf(params, m.intrinsics);
   kf.setInitialPose(first);
-  out.volume_bytes = kf.volume().memoryBytes();
   const int frames = options.max_frames > 0 ? std::min(options.max_frames, session.frameCount())
                                             : session.frameCount();
   std::vector<double> total, filter, icp, integ, ray, cpu;
@@ -246,6 +245,9 @@ ReconstructionResult reconstructSession(
     progress.report(static_cast<double>(i + 1) / (frames + (options.extract_mesh ? 2 : 0)),
                     "reconstruct");
   }
+  // After the frames: the volume allocates its per-voxel near-sample
+  // records (measured-only meshing) at the first integration.
+  out.volume_bytes = kf.volume().memoryBytes();
   out.median_ms_per_frame = median(total);
   out.median_stage_ms = {median(filter), median(icp), median(integ), median(ray), median(cpu)};
   if (options.extract_mesh) {
