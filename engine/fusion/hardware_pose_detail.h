@@ -142,12 +142,11 @@ inline double headingBlendStep(double previous, double value, double dt, double 
   return previous + a * (value - previous);
 }
 
-/// The heading correction at time `t`, linear between the first `n`
-/// encoder samples' corrections (times `t_of(j)`, values `c_of(j)`), the
-/// first one before them and the last one after.
-template <class Time, class Value>
-double headingCorrectionAt(double t, std::size_t n, const Time& t_of, const Value& c_of) {
-  std::size_t lo = 0, hi = n;  // first j with t_of(j) >= t
+/// The first index i < n with t_of(i) >= t (n when there is none), by
+/// bisection: `t_of` must be non-decreasing over [0, n).
+template <class Time>
+std::size_t firstAtOrAfter(std::size_t n, const Time& t_of, double t) {
+  std::size_t lo = 0, hi = n;
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
     if (t_of(mid) < t)
@@ -155,6 +154,15 @@ double headingCorrectionAt(double t, std::size_t n, const Time& t_of, const Valu
     else
       hi = mid;
   }
+  return lo;
+}
+
+/// The heading correction at time `t`, linear between the first `n`
+/// encoder samples' corrections (times `t_of(j)`, values `c_of(j)`), the
+/// first one before them and the last one after.
+template <class Time, class Value>
+double headingCorrectionAt(double t, std::size_t n, const Time& t_of, const Value& c_of) {
+  const std::size_t lo = firstAtOrAfter(n, t_of, t);
   const std::size_t j = std::min(n - 1, lo == 0 ? std::size_t(0) : lo - 1);
   double c = c_of(j);
   if (j + 1 < n && t > t_of(j)) {
@@ -189,14 +197,7 @@ inline Pose cameraPoseFromBase(const RobotRig& rig, const Eigen::Quaterniond& q,
 template <class Time, class Rotation>
 Eigen::Quaterniond interpolateAttitude(std::size_t n, const Time& t_of, const Rotation& q_of,
                                        double t) {
-  std::size_t lo = 0, hi = n;  // first i with t_of(i) >= t
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    if (t_of(mid) < t)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
+  const std::size_t lo = firstAtOrAfter(n, t_of, t);
   if (lo == 0) return q_of(0);
   if (lo == n) return q_of(n - 1);
   const double t0 = t_of(lo - 1), t1 = t_of(lo);
