@@ -4,6 +4,7 @@
 
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "engine/fusion/depth_pyramid.h"
 #include "engine/fusion/kinect_fusion.h"
@@ -65,53 +66,74 @@ TEST(TsdfMesh, FusedSphereIsClosedWithTheRightArea) {
             0.9);
 }
 
-// A small sphere seen in one frame only (a stray measurement's blob) beside a
-// sphere seen from 40 views: with TsdfOptions::mesh_min_weight 2 the blob is
-// left out and the big sphere still meshes closed; without it both are meshed.
-TEST(TsdfMesh, MinimumWeightLeavesOutWhatOneFrameAloneSaw) {
-  const Eigen::Vector3d c(0.0, 0.0, 0.0);
-  const double r = 0.06;
-  test::Scene big;
-  big.spheres.push_back({c, r});
-  test::Scene both = big;
-  const Eigen::Vector3d stray(0.0, -0.12, 0.0);
-  both.spheres.push_back({stray, 0.015});
-  const CameraIntrinsics K = test::testCamera();
+// A sphere of 6 cm seen from many views, plus one frame that also sees a
+// small stray sphere 12 cm from it: what one frame alone measured.
+struct StraySphereScene {
+  Eigen::Vector3d centre{0.0, 0.0, 0.0};
+  double radius = 0.06;
+  Eigen::Vector3d stray{0.0, -0.12, 0.0};
+  test::Scene big, both;
+  CameraIntrinsics K = test::testCamera();
   VolumeParams vp;
-  vp.resolution = 160;
-  vp.voxel_size_m = 0.002;
-  vp.truncation_m = 0.008;
-  vp.origin_m = volumeOriginForCentre(vp, c);
-  const auto fuse = [&](double min_weight) {
-    TsdfOptions opt;
-    opt.mesh_min_weight = min_weight;
-    opt.mesh_near_voxels = 0.0;  // this test is about the weight alone
+
+  StraySphereScene() {
+    big.spheres.push_back({centre, radius});
+    both = big;
+    both.spheres.push_back({stray, 0.015});
+    vp.resolution = 160;
+    vp.voxel_size_m = 0.002;
+    vp.truncation_m = 0.008;
+    vp.origin_m = volumeOriginForCentre(vp, centre);
+  }
+
+  // The big sphere fused from `views`, then the one frame with the stray.
+  TriangleMesh fuse(const TsdfOptions& opt, const std::vector<Pose>& views) const {
     TsdfVolume vol(vp, opt);
     DepthMap d;
-    const int kViews = 40;
-    for (int k = 0; k < kViews; ++k) {
-      const double z = 1 - 2 * (k + 0.5) / kViews;
-      const double phi = k * M_PI * (3 - std::sqrt(5.0));
-      const Eigen::Vector3d dir(std::sqrt(1 - z * z) * std::cos(phi),
-                                std::sqrt(1 - z * z) * std::sin(phi), z);
-      const Eigen::Vector3d up =
-          std::fabs(z) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
-      const Pose T = lookAt(c + 0.5 * dir, c, up);
+    for (const Pose& T : views) {
       depthToMetres(big.render(K, T), d);
       vol.integrate(d, PinholeF::from(K), T);
     }
-    // One frame that also sees the stray sphere.
-    const Pose T = lookAt(Eigen::Vector3d(0.0, -0.5, 0.0), c, Eigen::Vector3d::UnitZ());
+    const Pose T = lookAt(Eigen::Vector3d(0.0, -0.5, 0.0), centre, Eigen::Vector3d::UnitZ());
     depthToMetres(both.render(K, T), d);
     vol.integrate(d, PinholeF::from(K), T);
     return extractMesh(vol);
-  };
-  const auto nearStray = [&](const TriangleMesh& m) {
+  }
+
+  int verticesNearStray(const TriangleMesh& m) const {
     int n = 0;
     for (const Vec3f& p : m.vertices)
       n += (p.cast<double>() - stray).norm() < 0.03;
     return n;
+  }
+};
+
+// A small sphere seen in one frame only (a stray measurement's blob) beside a
+// sphere seen from 40 views: with TsdfOptions::mesh_min_weight 2 the blob is
+// left out and the big sphere still meshes closed; without it both are meshed.
+TEST(TsdfMesh, MinimumWeightLeavesOutWhatOneFrameAloneSaw) {
+  const StraySphereScene scene;
+  const Eigen::Vector3d c = scene.centre;
+  const double r = scene.radius;
+  // Views spread over the whole sphere (a Fibonacci spiral).
+  std::vector<Pose> views;
+  const int kViews = 40;
+  for (int k = 0; k < kViews; ++k) {
+    const double z = 1 - 2 * (k + 0.5) / kViews;
+    const double phi = k * M_PI * (3 - std::sqrt(5.0));
+    const Eigen::Vector3d dir(std::sqrt(1 - z * z) * std::cos(phi),
+                              std::sqrt(1 - z * z) * std::sin(phi), z);
+    const Eigen::Vector3d up =
+        std::fabs(z) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+    views.push_back(lookAt(c + 0.5 * dir, c, up));
+  }
+  const auto fuse = [&](double min_weight) {
+    TsdfOptions opt;
+    opt.mesh_min_weight = min_weight;
+    opt.mesh_near_voxels = 0.0;  // this test is about the weight alone
+    return scene.fuse(opt, views);
   };
+  const auto nearStray = [&](const TriangleMesh& m) { return scene.verticesNearStray(m); };
   const auto openEdges = [](const TriangleMesh& m) {
     std::map<std::pair<int, int>, int> edges;
     for (const Vec3i& f : m.faces)
@@ -216,39 +238,16 @@ TEST(TsdfMesh, MeasuredOnlyLeavesOutTheCarvedUnderside) {
 // A small sphere that one frame alone saw (one stray measurement's blob):
 // two near samples are needed, so it is left out.
 TEST(TsdfMesh, MeasuredOnlyLeavesOutWhatOneFrameAloneSaw) {
-  const Eigen::Vector3d c(0.0, 0.0, 0.0);
-  test::Scene big;
-  big.spheres.push_back({c, 0.06});
-  test::Scene both = big;
-  const Eigen::Vector3d stray(0.0, -0.12, 0.0);
-  both.spheres.push_back({stray, 0.015});
-  const CameraIntrinsics K = test::testCamera();
-  VolumeParams vp;
-  vp.resolution = 160;
-  vp.voxel_size_m = 0.002;
-  vp.truncation_m = 0.008;
-  vp.origin_m = volumeOriginForCentre(vp, c);
-  const auto fuse = [&](const TsdfOptions& opt) {
-    TsdfVolume vol(vp, opt);
-    DepthMap d;
-    for (int k = 0; k < 24; ++k) {
-      const double phi = k * 2 * M_PI / 24;
-      const Pose T = lookAt(c + 0.5 * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.2), c,
-                            Eigen::Vector3d::UnitZ());
-      depthToMetres(big.render(K, T), d);
-      vol.integrate(d, PinholeF::from(K), T);
-    }
-    const Pose T = lookAt(Eigen::Vector3d(0.0, -0.5, 0.0), c, Eigen::Vector3d::UnitZ());
-    depthToMetres(both.render(K, T), d);
-    vol.integrate(d, PinholeF::from(K), T);
-    return extractMesh(vol);
-  };
-  const auto nearStray = [&](const TriangleMesh& m) {
-    int n = 0;
-    for (const Vec3f& p : m.vertices)
-      n += (p.cast<double>() - stray).norm() < 0.03;
-    return n;
-  };
+  const StraySphereScene scene;
+  // An orbit slightly above the equator.
+  std::vector<Pose> views;
+  for (int k = 0; k < 24; ++k) {
+    const double phi = k * 2 * M_PI / 24;
+    views.push_back(lookAt(scene.centre + 0.5 * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.2),
+                           scene.centre, Eigen::Vector3d::UnitZ()));
+  }
+  const auto fuse = [&](const TsdfOptions& opt) { return scene.fuse(opt, views); };
+  const auto nearStray = [&](const TriangleMesh& m) { return scene.verticesNearStray(m); };
   EXPECT_GT(nearStray(fuse(everyObservedVoxel())), 20);
   EXPECT_EQ(nearStray(fuse(TsdfOptions{})), 0);
 }
