@@ -19,6 +19,22 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// Calls `visit(depth)` on the readable frames among a session's first ten,
+// in order, until it returns true. A frame that cannot be read is skipped
+// here: the reconstruction itself reports it when it reaches it.
+template <class Visit>
+void visitFirstFrames(const Session& session, Visit&& visit) {
+  for (int i = 0; i < std::min(10, session.frameCount()); ++i) {
+    DepthImage d;
+    try {
+      d = session.loadDepth(i);
+    } catch (const InputError&) {
+      continue;
+    }
+    if (visit(static_cast<const DepthImage&>(d))) return;
+  }
+}
+
 // The height (world z) of the table under a subject, from the first
 // readable frame among the first ten: its points within `kRadius` of the
 // vertical through `centre` and between 5 cm and 0.6 m below it, binned by
@@ -32,13 +48,8 @@ std::optional<double> supportHeightBelow(const Session& session, const Pose& fir
   constexpr int kBins = static_cast<int>(kDepth / kBin), kMinPoints = 2000;
   constexpr double kMinExtent = 0.2;
   const CameraIntrinsics& in = session.manifest().intrinsics;
-  for (int i = 0; i < std::min(10, session.frameCount()); ++i) {
-    DepthImage d;
-    try {
-      d = session.loadDepth(i);
-    } catch (const InputError&) {
-      continue;
-    }
+  std::optional<double> height;
+  visitFirstFrames(session, [&](const DepthImage& d) {
     std::vector<Eigen::Vector3d> pts;
     std::vector<int> count(kBins, 0);
     for (int v = 0; v < d.height(); ++v)
@@ -50,13 +61,13 @@ std::optional<double> supportHeightBelow(const Session& session, const Pose& fir
         ++count[static_cast<int>(below / kBin)];
         pts.push_back(p);
       }
-    if (pts.empty()) continue;
+    if (pts.empty()) return false;  // nothing below the subject: the next frame
     int best = -1, best_count = 0;
     for (int b = 0; b < kBins; ++b) {
       const int c = count[b] + (b > 0 ? count[b - 1] : 0) + (b + 1 < kBins ? count[b + 1] : 0);
       if (c > best_count) best = b, best_count = c;
     }
-    if (best_count < kMinPoints) return std::nullopt;
+    if (best_count < kMinPoints) return true;
     const double lo = centre.z() - (best + 2) * kBin, hi = centre.z() - (best - 1) * kBin;
     std::vector<double> zs;
     AxisBox extent;
@@ -65,10 +76,10 @@ std::optional<double> supportHeightBelow(const Session& session, const Pose& fir
         zs.push_back(p.z());
         extent.extend(Eigen::Vector3d(p.x(), p.y(), 0));
       }
-    if (std::max(extent.size().x(), extent.size().y()) < kMinExtent) return std::nullopt;
-    return median(zs);
-  }
-  return std::nullopt;
+    if (std::max(extent.size().x(), extent.size().y()) >= kMinExtent) height = median(zs);
+    return true;
+  });
+  return height;
 }
 
 }  // namespace
@@ -101,22 +112,15 @@ FusionParams placeVolume(const Session& session, FusionParams params, const Pose
   if (!placed) {
     // The median depth of the first readable frame's central window.
     double depth = 1.0;
-    for (int i = 0; i < std::min(10, session.frameCount()); ++i) {
-      DepthImage d;
-      try {
-        d = session.loadDepth(i);
-      } catch (const InputError&) {
-        continue;
-      }
+    visitFirstFrames(session, [&](const DepthImage& d) {
       std::vector<double> ds;
       for (int v = d.height() / 3; v < 2 * d.height() / 3; ++v)
         for (int u = d.width() / 3; u < 2 * d.width() / 3; ++u)
           if (d.at(u, v) > 0) ds.push_back(d.metres(u, v));
-      if (ds.size() > 100) {
-        depth = median(ds);
-        break;
-      }
-    }
+      if (ds.size() <= 100) return false;
+      depth = median(ds);
+      return true;
+    });
     centre = first_pose * Eigen::Vector3d(0, 0, depth);
   }
   // A head on a table (the paper's Algorithm 1) is cut out on the table's

@@ -14,6 +14,22 @@
 namespace headscan::fusion {
 namespace {
 
+// `count` cameras 0.5 m from `c` looking at it, their directions spread
+// over the whole sphere (a Fibonacci spiral), so every part is seen.
+std::vector<Pose> viewsFromAllRound(const Eigen::Vector3d& c, int count) {
+  std::vector<Pose> views;
+  for (int k = 0; k < count; ++k) {
+    const double z = 1 - 2 * (k + 0.5) / count;
+    const double phi = k * M_PI * (3 - std::sqrt(5.0));
+    const Eigen::Vector3d dir(std::sqrt(1 - z * z) * std::cos(phi),
+                              std::sqrt(1 - z * z) * std::sin(phi), z);
+    const Eigen::Vector3d up =
+        std::fabs(z) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+    views.push_back(lookAt(c + 0.5 * dir, c, up));
+  }
+  return views;
+}
+
 TEST(TsdfMesh, FusedSphereIsClosedWithTheRightArea) {
   test::Scene scene;
   const Eigen::Vector3d c(0.01, -0.02, 0.03);
@@ -26,17 +42,8 @@ TEST(TsdfMesh, FusedSphereIsClosedWithTheRightArea) {
   vp.truncation_m = 0.008;
   vp.origin_m = volumeOriginForCentre(vp, c);
   TsdfVolume vol(vp);
-  // Views from all round (a Fibonacci sphere of directions), so every part is seen.
-  const int kViews = 40;
   DepthMap d;
-  for (int k = 0; k < kViews; ++k) {
-    const double z = 1 - 2 * (k + 0.5) / kViews;
-    const double phi = k * M_PI * (3 - std::sqrt(5.0));
-    const Eigen::Vector3d dir(std::sqrt(1 - z * z) * std::cos(phi),
-                              std::sqrt(1 - z * z) * std::sin(phi), z);
-    const Eigen::Vector3d up =
-        std::fabs(z) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
-    const Pose T = lookAt(c + 0.5 * dir, c, up);
+  for (const Pose& T : viewsFromAllRound(c, 40)) {
     depthToMetres(scene.render(K, T), d);
     vol.integrate(d, PinholeF::from(K), T);
   }
@@ -115,18 +122,7 @@ TEST(TsdfMesh, MinimumWeightLeavesOutWhatOneFrameAloneSaw) {
   const StraySphereScene scene;
   const Eigen::Vector3d c = scene.centre;
   const double r = scene.radius;
-  // Views spread over the whole sphere (a Fibonacci spiral).
-  std::vector<Pose> views;
-  const int kViews = 40;
-  for (int k = 0; k < kViews; ++k) {
-    const double z = 1 - 2 * (k + 0.5) / kViews;
-    const double phi = k * M_PI * (3 - std::sqrt(5.0));
-    const Eigen::Vector3d dir(std::sqrt(1 - z * z) * std::cos(phi),
-                              std::sqrt(1 - z * z) * std::sin(phi), z);
-    const Eigen::Vector3d up =
-        std::fabs(z) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
-    views.push_back(lookAt(c + 0.5 * dir, c, up));
-  }
+  const std::vector<Pose> views = viewsFromAllRound(c, 40);
   const auto fuse = [&](double min_weight) {
     TsdfOptions opt;
     opt.mesh_min_weight = min_weight;
