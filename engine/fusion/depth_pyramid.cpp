@@ -3,6 +3,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -67,51 +71,131 @@ void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float
   });
 }
 
-void bilateralFilter(const DepthMap& in, const FilterParams& params, DepthMap& out) {
-  out.resize(in.width, in.height);
-  const int r = params.radius_px;
-  const int W = in.width, H = in.height;
-  // Spatial weights once; range weights from a table in 0.1-sigma steps (no
-  // exp per neighbour: 25 exps a pixel cost more than the whole filter).
-  const int side = 2 * r + 1;
+namespace {
+
+// The filter's weights, once per call: spatial weights of the (2r+1)^2
+// window and range weights from a table in 0.1-sigma steps (no exp per
+// neighbour: 25 exps a pixel cost more than the whole filter).
+struct BilateralWeights {
+  static constexpr int kTable = 31;  // 0 .. 3 sigma
+  int r = 0;
+  int side = 0;
   std::array<float, 17 * 17> spatial{};
-  const float ss = static_cast<float>(params.sigma_space_px);
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx)
-      spatial[(dy + r) * side + dx + r] = std::exp(-(dx * dx + dy * dy) / (2 * ss * ss));
-  constexpr int kTable = 31;  // 0 .. 3 sigma
-  std::array<float, kTable + 1> range{};
-  for (int i = 0; i <= kTable; ++i) {
-    const float x = i / 10.0f;
-    range[i] = i == kTable ? 0.0f : std::exp(-0.5f * x * x);
+  // Padded to 32 so that a gather of index kTable stays inside.
+  alignas(32) std::array<float, 32> range{};
+  float to_index = 0;
+
+  explicit BilateralWeights(const FilterParams& params) {
+    r = params.radius_px;
+    side = 2 * r + 1;
+    const float ss = static_cast<float>(params.sigma_space_px);
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        spatial[(dy + r) * side + dx + r] = std::exp(-(dx * dx + dy * dy) / (2 * ss * ss));
+    for (int i = 0; i <= kTable; ++i) {
+      const float x = i / 10.0f;
+      range[i] = i == kTable ? 0.0f : std::exp(-0.5f * x * x);
+    }
+    to_index = 10.0f / static_cast<float>(params.sigma_depth_m);
   }
-  const float to_index = 10.0f / static_cast<float>(params.sigma_depth_m);
+};
+
+// One output pixel: the reference arithmetic that the vector path repeats
+// lane by lane (same operations in the same order, so the same bits).
+inline float bilateralPixel(const DepthMap& in, const BilateralWeights& bw, int u, int v) {
+  const float d0 = in.row(v)[u];
+  if (!(d0 > 0)) return 0.0f;
+  const int r = bw.r, W = in.width, H = in.height;
+  float sw = 0, sd = 0;
+  const int y0 = std::max(0, v - r), y1 = std::min(H - 1, v + r);
+  const int x0 = std::max(0, u - r), x1 = std::min(W - 1, u + r);
+  for (int y = y0; y <= y1; ++y) {
+    const float* nrow = in.row(y);
+    const float* srow = bw.spatial.data() + (y - v + r) * bw.side + r - u;
+    for (int x = x0; x <= x1; ++x) {
+      const float d = nrow[x];
+      // Clamped as a float first: the index stays in the table for any depth.
+      const int idx = static_cast<int>(
+          std::min(static_cast<float>(BilateralWeights::kTable), std::fabs(d - d0) * bw.to_index));
+      const float w = d > 0 ? srow[x] * bw.range[idx] : 0.0f;
+      sw += w;
+      sd += w * d;
+    }
+  }
+  return sd / sw;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define HEADSCAN_BILATERAL_AVX2 1
+// Pixels [u0, u1) of row v, 8 at a time, all at least r from every border
+// (so every window is whole, as in bilateralPixel's interior). The table
+// lookup is a gather: without one the filter cannot be vectorised, and the
+// scalar loop cost about 8 ms of processor time a frame. No FMA: each
+// product is rounded before its sum, as in the scalar code (-ffp-contract
+// is off in ISO C++ mode).
+__attribute__((target("avx2"))) void bilateralRowAvx2(const DepthMap& in,
+                                                      const BilateralWeights& bw, int v, int u0,
+                                                      int u1, float* orow) {
+  const int r = bw.r;
+  const __m256 sign = _mm256_set1_ps(-0.0f);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 to_index = _mm256_set1_ps(bw.to_index);
+  const __m256 last = _mm256_set1_ps(static_cast<float>(BilateralWeights::kTable));
+  const float* irow = in.row(v);
+  for (int u = u0; u < u1; u += 8) {
+    const __m256 d0 = _mm256_loadu_ps(irow + u);
+    __m256 sw = zero, sd = zero;
+    for (int dy = -r; dy <= r; ++dy) {
+      const float* nrow = in.row(v + dy) + u;
+      const float* srow = bw.spatial.data() + (dy + r) * bw.side + r;
+      for (int dx = -r; dx <= r; ++dx) {
+        const __m256 d = _mm256_loadu_ps(nrow + dx);
+        const __m256 diff = _mm256_andnot_ps(sign, _mm256_sub_ps(d, d0));
+        const __m256i idx = _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(diff, to_index), last));
+        const __m256 rw = _mm256_i32gather_ps(bw.range.data(), idx, 4);
+        __m256 w = _mm256_mul_ps(_mm256_set1_ps(srow[dx]), rw);
+        w = _mm256_and_ps(w, _mm256_cmp_ps(d, zero, _CMP_GT_OQ));
+        sw = _mm256_add_ps(sw, w);
+        sd = _mm256_add_ps(sd, _mm256_mul_ps(w, d));
+      }
+    }
+    // Pixels without a measurement stay 0 (their 0 / 0 is discarded).
+    const __m256 out = _mm256_and_ps(_mm256_div_ps(sd, sw), _mm256_cmp_ps(d0, zero, _CMP_GT_OQ));
+    _mm256_storeu_ps(orow + u, out);
+  }
+}
+#endif
+
+}  // namespace
+
+void bilateralFilter(const DepthMap& in, const FilterParams& params, DepthMap& out,
+                     bool vectorised) {
+  out.resize(in.width, in.height);
+  const BilateralWeights bw(params);
+  const int r = bw.r;
+  const int W = in.width, H = in.height;
+#ifdef HEADSCAN_BILATERAL_AVX2
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  const bool simd = vectorised && has_avx2;
+#else
+  const bool simd = false;
+  (void)vectorised;
+#endif
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       float* orow = out.row(v);
-      const float* irow = in.row(v);
-      for (int u = 0; u < W; ++u) {
-        const float d0 = irow[u];
-        if (!(d0 > 0)) {
-          orow[u] = 0;
-          continue;
-        }
-        float sw = 0, sd = 0;
-        const int y0 = std::max(0, v - r), y1 = std::min(H - 1, v + r);
-        const int x0 = std::max(0, u - r), x1 = std::min(W - 1, u + r);
-        for (int y = y0; y <= y1; ++y) {
-          const float* nrow = in.row(y);
-          const float* srow = spatial.data() + (y - v + r) * side + r - u;
-          for (int x = x0; x <= x1; ++x) {
-            const float d = nrow[x];
-            const int idx = std::min(kTable, static_cast<int>(std::fabs(d - d0) * to_index));
-            const float w = d > 0 ? srow[x] * range[idx] : 0.0f;
-            sw += w;
-            sd += w * d;
-          }
-        }
-        orow[u] = sd / sw;
+      int u = 0;
+#ifdef HEADSCAN_BILATERAL_AVX2
+      if (simd && v >= r && v + r < H && W >= 2 * r + 8) {
+        for (; u < r; ++u)
+          orow[u] = bilateralPixel(in, bw, u, v);
+        const int u1 = r + (W - 2 * r) / 8 * 8;
+        bilateralRowAvx2(in, bw, v, r, u1, orow);
+        u = u1;
       }
+#endif
+      for (; u < W; ++u)
+        orow[u] = bilateralPixel(in, bw, u, v);
     }
   });
 }

@@ -35,8 +35,12 @@ void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out,
 
 /// Edge-preserving bilateral filter (Tomasi & Manduchi 1998). Missing pixels
 /// stay missing and do not contribute; neighbours farther than 3 sigma_depth
-/// in depth are ignored, so depth edges are not smeared.
-void bilateralFilter(const DepthMap& in, const FilterParams& params, DepthMap& out);
+/// in depth are ignored, so depth edges are not smeared. `vectorised`
+/// (default) filters the interior 8 pixels at a time with AVX2 where the
+/// processor has it, with the same arithmetic in the same order as the
+/// per-pixel loop (false), so both give the same bits (tested).
+void bilateralFilter(const DepthMap& in, const FilterParams& params, DepthMap& out,
+                     bool vectorised = true);
 
 /// Half resolution: the mean of the 2x2 block's depths that lie within
 /// 3 sigma_depth of the block's first valid one (KinectFusion's pyrDown).

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "engine/fusion/tsdf_kernels.h"
+
 namespace headscan::fusion {
 namespace {
 
@@ -59,8 +61,8 @@ Normals accumulate(const PointMap& V, const PointMap& N, int stride, const Model
             const Eigen::Vector3f p = R * vc + t;
             const Eigen::Vector3f pm = Rm * p + tm;
             if (pm.z() <= 0) continue;
-            const int mu = static_cast<int>(std::lrintf(K.fx * pm.x() / pm.z() + K.cx));
-            const int mv = static_cast<int>(std::lrintf(K.fy * pm.y() / pm.z() + K.cy));
+            const int mu = static_cast<int>(roundNearest(K.fx * pm.x() / pm.z() + K.cx));
+            const int mv = static_cast<int>(roundNearest(K.fy * pm.y() / pm.z() + K.cy));
             if (mu < 0 || mv < 0 || mu >= K.width || mv >= K.height) continue;
             const Eigen::Vector3f& q = MV(mu, mv);
             const Eigen::Vector3f& nq = MN(mu, mv);

@@ -11,6 +11,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#if defined(__x86_64__) || defined(_M_X64)
+#include <xmmintrin.h>
+#endif
+
+// Forced inline: the raycast calls trilinear 10 or more times a pixel and
+// GCC left it out of line, a call each time.
+#if defined(__GNUC__)
+#define HEADSCAN_KERNEL inline __attribute__((always_inline))
+#else
+#define HEADSCAN_KERNEL inline
+#endif
 
 namespace headscan::fusion {
 
@@ -22,18 +33,32 @@ struct Voxel {
 };
 static_assert(sizeof(Voxel) == 4, "voxels must stay compact");
 
-inline float decodeTsdf(std::int16_t v) {
+/// Rounds to the nearest integer, ties to even: std::lrintf under the default
+/// rounding mode, bit for bit (a long, as lrintf gives). std::lrintf itself
+/// is a library call here (it may set errno, so GCC does not inline it
+/// without -fno-math-errno), and the integration and ICP loops round twice
+/// or more per voxel or pixel: the calls cost about a tenth of the
+/// integration.
+HEADSCAN_KERNEL long roundNearest(float f) {
+#if defined(__x86_64__) || defined(_M_X64)
+  return _mm_cvtss_si64(_mm_set_ss(f));
+#else
+  return std::lrintf(f);
+#endif
+}
+
+HEADSCAN_KERNEL float decodeTsdf(std::int16_t v) {
   return static_cast<float>(v) * (1.0f / 32767.0f);
 }
-inline std::int16_t encodeTsdf(float f) {
+HEADSCAN_KERNEL std::int16_t encodeTsdf(float f) {
   f = std::clamp(f, -1.0f, 1.0f);
-  return static_cast<std::int16_t>(std::lrintf(f * 32767.0f));
+  return static_cast<std::int16_t>(roundNearest(f * 32767.0f));
 }
 
 /// The signed distance sdf (metres, measured depth minus the voxel's depth
 /// along the optical axis) becomes a normalised TSDF sample, or nothing when
 /// the voxel lies more than mu behind the measured surface (occluded, unknown).
-inline bool tsdfSample(float sdf_m, float inv_truncation, float& tsdf) {
+HEADSCAN_KERNEL bool tsdfSample(float sdf_m, float inv_truncation, float& tsdf) {
   const float f = sdf_m * inv_truncation;
   if (f < -1.0f) return false;
   tsdf = f > 1.0f ? 1.0f : f;
@@ -51,7 +76,8 @@ constexpr int kWeightUnit = 16;
 /// W <- min(W + w, W_alpha), so that once W reaches W_alpha the average
 /// forgets old frames (a moving average, which lets the model follow a
 /// moving subject). w = 1 with max_weight in frames is the unweighted form.
-inline Voxel updateVoxel(Voxel v, float tsdf, std::uint16_t max_weight, std::uint16_t w = 1) {
+HEADSCAN_KERNEL Voxel updateVoxel(Voxel v, float tsdf, std::uint16_t max_weight,
+                                  std::uint16_t w = 1) {
   const float W = static_cast<float>(v.weight);
   const float wf = static_cast<float>(w);
   const float f = (decodeTsdf(v.tsdf) * W + tsdf * wf) / (W + wf);
@@ -76,7 +102,7 @@ inline float incidenceWeight(float z_m, float theta_rad) {
 
 /// Trilinear interpolation of the 8 corners c[0..7] (index bit 0 = +x,
 /// bit 1 = +y, bit 2 = +z) at fractions (fx, fy, fz) in [0, 1].
-inline float trilinear(const float c[8], float fx, float fy, float fz) {
+HEADSCAN_KERNEL float trilinear(const float c[8], float fx, float fy, float fz) {
   const float x00 = c[0] + (c[1] - c[0]) * fx;
   const float x10 = c[2] + (c[3] - c[2]) * fx;
   const float x01 = c[4] + (c[5] - c[4]) * fx;
@@ -91,13 +117,13 @@ inline float trilinear(const float c[8], float fx, float fy, float fz) {
 /// at least (times a safety factor, as the TSDF is a projective distance);
 /// never less than `min_step_m`, about a voxel, so the zero crossing is
 /// bracketed by two samples.
-inline float raycastStep(float tsdf, float truncation_m, float min_step_m) {
+HEADSCAN_KERNEL float raycastStep(float tsdf, float truncation_m, float min_step_m) {
   return std::max(min_step_m, 0.8f * tsdf * truncation_m);
 }
 
 /// The zero crossing between samples (t0, f0 > 0) and (t1, f1 < 0) by linear
 /// interpolation, exact for a planar surface inside the band.
-inline float refineZeroCrossing(float t0, float f0, float t1, float f1) {
+HEADSCAN_KERNEL float refineZeroCrossing(float t0, float f0, float t1, float f1) {
   return t0 + (t1 - t0) * f0 / (f0 - f1);
 }
 

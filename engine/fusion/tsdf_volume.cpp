@@ -3,14 +3,61 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <sys/mman.h>
+#include <unistd.h>
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <new>
 
 #include "engine/core/error.h"
 
 namespace headscan::fusion {
+
+namespace detail {
+namespace {
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+std::size_t mappedBytes(std::size_t bytes) {
+  const std::size_t unit =
+      bytes >= kHugePage ? kHugePage : static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  return (std::max<std::size_t>(bytes, 1) + unit - 1) / unit * unit;
+}
+}  // namespace
+
+void* allocateVoxelMemory(std::size_t bytes) {
+  const std::size_t len = mappedBytes(bytes);
+  if (len < kHugePage) {
+    void* p = mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return p;
+  }
+  // Map one huge page more than needed and trim both ends to a 2 MiB
+  // boundary: the kernel backs only aligned 2 MiB ranges with huge pages.
+  void* raw =
+      mmap(nullptr, len + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) throw std::bad_alloc();
+  const auto start = reinterpret_cast<std::uintptr_t>(raw);
+  const std::uintptr_t aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+  if (aligned > start) munmap(raw, aligned - start);
+  const std::uintptr_t tail = aligned + len, end = start + len + kHugePage;
+  if (end > tail) munmap(reinterpret_cast<void*>(tail), end - tail);
+  void* p = reinterpret_cast<void*>(aligned);
+  // Only a hint: where the kernel has no huge pages (or THP is off) the
+  // memory is ordinary and everything works the same, a little slower.
+  madvise(p, len, MADV_HUGEPAGE);
+  return p;
+}
+
+void freeVoxelMemory(void* p, std::size_t bytes) {
+  if (p) munmap(p, mappedBytes(bytes));
+}
+}  // namespace detail
 
 TsdfVolume::TsdfVolume(const VolumeParams& params, const TsdfOptions& options)
     : params_(params), options_(options) {
@@ -168,7 +215,7 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
           // rather than dropped: dropping them opened the crown (igea,
           // truth to reconstruction 10.8 -> 17.0 mm).
           wrow[u] = static_cast<std::uint16_t>(std::clamp(
-              static_cast<int>(std::lrintf(incidenceWeight(d, 1.3089969f) * kWeightUnit)), 1,
+              static_cast<int>(roundNearest(incidenceWeight(d, 1.3089969f) * kWeightUnit)), 1,
               kWeightUnit));
           crow[u] = kCos75;
           continue;
@@ -187,7 +234,7 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
             base + 0.1f * d * std::sqrt(d) * g2[static_cast<int>(std::min(1.0f, c) * kTable)];
         const float w = (base * base) / (sig * sig);
         wrow[u] = static_cast<std::uint16_t>(
-            std::clamp(static_cast<int>(std::lrintf(w * kWeightUnit)), 1, kWeightUnit));
+            std::clamp(static_cast<int>(roundNearest(w * kWeightUnit)), 1, kWeightUnit));
         crow[u] = c;
       }
     }
@@ -213,7 +260,7 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
   const float* pc_cos = pixel_cos_.data();
   const int W = K.width, H = K.height;
   const float* dep = depth.data.data();
-  const int nb = nb_, n = n_;
+  const int nb = nb_;
   Voxel* vox = voxels_.data();
   NearVoxel* near = track_near ? near_.data() : nullptr;
   const float near_m = static_cast<float>(options_.mesh_near_voxels) * vs_;
@@ -227,19 +274,21 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
           const int b = frame_bricks_[bi];
           const int bx = b % nb, by = (b / nb) % nb, bz = b / (nb * nb);
           const int x0 = bx * kBrick, y0 = by * kBrick, z0 = bz * kBrick;
+          // The brick's voxels are contiguous (index()): x, then y, then z.
+          const std::size_t brick0 = static_cast<std::size_t>(b) << 9;
+          Voxel* bvox = vox + brick0;
+          NearVoxel* bnear = near ? near + brick0 : nullptr;
+          int local = 0;
           for (int z = z0; z < z0 + kBrick; ++z) {
-            for (int y = y0; y < y0 + kBrick; ++y) {
+            for (int y = y0; y < y0 + kBrick; ++y, local += kBrick) {
               const Eigen::Vector3f row = base + dx * static_cast<float>(x0) +
                                           dy * static_cast<float>(y) + dz * static_cast<float>(z);
-              const std::size_t row0 =
-                  static_cast<std::size_t>(n) * (y + static_cast<std::size_t>(n) * z);
-              Voxel* vrow = vox + row0;
               for (int i = 0; i < kBrick; ++i) {
                 const Eigen::Vector3f pc = row + dx * static_cast<float>(i);
                 if (pc.z() <= 0) continue;
                 const float inv_z = 1.0f / pc.z();
-                const int u = static_cast<int>(std::lrintf(K.fx * pc.x() * inv_z + K.cx));
-                const int v = static_cast<int>(std::lrintf(K.fy * pc.y() * inv_z + K.cy));
+                const int u = static_cast<int>(roundNearest(K.fx * pc.x() * inv_z + K.cx));
+                const int v = static_cast<int>(roundNearest(K.fy * pc.y() * inv_z + K.cy));
                 if (u < 0 || v < 0 || u >= W || v >= H) continue;
                 const std::size_t pix = static_cast<std::size_t>(v) * W + u;
                 const float d = dep[pix];
@@ -247,11 +296,11 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
                 float f;
                 const float sdf = p2p ? (d - pc.z()) * pc_cos[pix] : d - pc.z();
                 if (!tsdfSample(sdf, inv_mu, f)) continue;
-                Voxel& cell = vrow[x0 + i];
+                Voxel& cell = bvox[local + i];
                 cell = updateVoxel(cell, f, max_w, pw[pix]);
                 // One brick per task, so no other thread writes this record.
-                if (near && std::fabs(sdf) <= near_m) {
-                  NearVoxel& c = near[row0 + x0 + i];
+                if (bnear && std::fabs(sdf) <= near_m) {
+                  NearVoxel& c = bnear[local + i];
                   if (c.hits == 255) continue;
                   ++c.hits;
                   // The mean ray of the first 32 near samples: enough to tell
@@ -260,7 +309,7 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
                     const Eigen::Vector3f dw = Rw * (pc * (127.0f / pc.norm()));
                     const float a = 1.0f / static_cast<float>(c.hits);
                     for (int k = 0; k < 3; ++k)
-                      c.dir[k] = static_cast<std::int8_t>(std::lrintf(
+                      c.dir[k] = static_cast<std::int8_t>(roundNearest(
                           std::clamp(c.dir[k] + a * (dw[k] - c.dir[k]), -127.0f, 127.0f)));
                   }
                 }
@@ -277,21 +326,72 @@ Eigen::Vector3f TsdfVolume::nearViewDirection(int x, int y, int z) const {
   return Eigen::Vector3f(c.dir[0], c.dir[1], c.dir[2]) * (1.0f / 127.0f);
 }
 
-bool TsdfVolume::sampleGrid(const Eigen::Vector3f& g, float& f) const {
-  const float fx0 = std::floor(g.x()), fy0 = std::floor(g.y()), fz0 = std::floor(g.z());
-  const int x = static_cast<int>(fx0), y = static_cast<int>(fy0), z = static_cast<int>(fz0);
-  if (x < 0 || y < 0 || z < 0 || x >= n_ - 1 || y >= n_ - 1 || z >= n_ - 1) return false;
-  const std::size_t sx = 1, sy = static_cast<std::size_t>(n_), sz = sy * sy;
-  const Voxel* p = voxels_.data() + x + sy * y + sz * z;
-  const Voxel* c[8] = {p,      p + sx,      p + sy,      p + sx + sy,
-                       p + sz, p + sx + sz, p + sy + sz, p + sx + sy + sz};
+namespace {
+
+// std::floor, exactly, for |x| < 2^31 (grid coordinates): std::floor is a
+// library call without SSE4.1. Outside that range (and for NaN) the result
+// is INT_MIN, which every caller's bounds check rejects, as it rejected
+// std::floor's value cast to int.
+[[gnu::always_inline]] inline int floorToInt(float x) {
+#if defined(__x86_64__)
+  const int i = _mm_cvttss_si32(_mm_set_ss(x));
+  return i - (x < static_cast<float>(i) ? 1 : 0);
+#else
+  return static_cast<int>(std::floor(x));
+#endif
+}
+
+// The voxel (x, y, z) of a brick-major volume (TsdfVolume::index).
+[[gnu::always_inline]] inline const Voxel* voxelAt(const Voxel* voxels, int nb, int x, int y,
+                                                   int z) {
+  const std::size_t brick =
+      static_cast<std::size_t>(x >> 3) +
+      static_cast<std::size_t>(nb) *
+          (static_cast<std::size_t>(y >> 3) + static_cast<std::size_t>(nb) * (z >> 3));
+  return voxels + (brick << 9) + ((x & 7) | ((y & 7) << 3) | ((z & 7) << 6));
+}
+
+// Trilinear TSDF at grid point g of a brick-major volume of n^3 voxels, nb
+// bricks a side; false where a corner was never observed or outside.
+// Inlined into the raycast's march, which calls it 7 times or more a pixel.
+[[gnu::always_inline]] inline bool sampleBrickGrid(const Voxel* voxels, int n, int nb,
+                                                   const Eigen::Vector3f& g, float& f) {
+  const int x = floorToInt(g.x()), y = floorToInt(g.y()), z = floorToInt(g.z());
+  if (x < 0 || y < 0 || z < 0 || x >= n - 1 || y >= n - 1 || z >= n - 1) return false;
+  const Voxel* c[8];
+  c[0] = voxelAt(voxels, nb, x, y, z);
+  if ((x & 7) != 7 && (y & 7) != 7 && (z & 7) != 7) {
+    // All 8 corners in one brick (343 of 512 cells).
+    c[1] = c[0] + 1;
+    c[2] = c[0] + 8;
+    c[3] = c[0] + 9;
+    c[4] = c[0] + 64;
+    c[5] = c[0] + 65;
+    c[6] = c[0] + 72;
+    c[7] = c[0] + 73;
+  } else {
+    c[1] = voxelAt(voxels, nb, x + 1, y, z);
+    c[2] = voxelAt(voxels, nb, x, y + 1, z);
+    c[3] = voxelAt(voxels, nb, x + 1, y + 1, z);
+    c[4] = voxelAt(voxels, nb, x, y, z + 1);
+    c[5] = voxelAt(voxels, nb, x + 1, y, z + 1);
+    c[6] = voxelAt(voxels, nb, x, y + 1, z + 1);
+    c[7] = voxelAt(voxels, nb, x + 1, y + 1, z + 1);
+  }
   float v[8];
   for (int i = 0; i < 8; ++i) {
     if (c[i]->weight == 0) return false;
     v[i] = decodeTsdf(c[i]->tsdf);
   }
-  f = trilinear(v, g.x() - fx0, g.y() - fy0, g.z() - fz0);
+  f = trilinear(v, g.x() - static_cast<float>(x), g.y() - static_cast<float>(y),
+                g.z() - static_cast<float>(z));
   return true;
+}
+
+}  // namespace
+
+bool TsdfVolume::sampleGrid(const Eigen::Vector3f& g, float& f) const {
+  return sampleBrickGrid(voxels_.data(), n_, nb_, g, f);
 }
 
 bool TsdfVolume::sample(const Eigen::Vector3f& p_world, float& tsdf) const {
@@ -331,6 +431,13 @@ void TsdfVolume::raycast(const Pose& T, const PinholeF& K, const DepthMap* hint,
   const Eigen::Vector3f hi = Eigen::Vector3f::Constant(static_cast<float>(n_ - 1) - 1e-3f);
   const float mu_vox = mu_ * inv_vs;
   const bool use_hint = hint && hint->width == K.width && hint->height == K.height;
+  const Voxel* vox = voxels_.data();
+  const int n = n_, nb = nb_;
+  constexpr float kMargin = 0.01f;  // voxels
+  const auto insideWithMargin = [&](const Eigen::Vector3f& g) {
+    return g.x() >= lo.x() + kMargin && g.y() >= lo.y() + kMargin && g.z() >= lo.z() + kMargin &&
+           g.x() <= hi.x() - kMargin && g.y() <= hi.y() - kMargin && g.z() <= hi.z() - kMargin;
+  };
   tbb::parallel_for(tbb::blocked_range<int>(0, K.height), [&](const tbb::blocked_range<int>& r) {
     for (int v = r.begin(); v < r.end(); ++v) {
       Eigen::Vector3f* vrow = vertices.row(v);
@@ -342,7 +449,6 @@ void TsdfVolume::raycast(const Pose& T, const PinholeF& K, const DepthMap* hint,
         const float ray_len = ray_c.norm();
         const Eigen::Vector3f dg = R * (ray_c / ray_len);
         float s0 = 0, s1 = 1e9f;
-        if (!clipRay(og, dg, lo, hi, s0, s1)) continue;
         if (use_hint) {
           // The surface was just integrated along this ray near the measured
           // depth; pixels without a measurement are left out (the next
@@ -350,9 +456,22 @@ void TsdfVolume::raycast(const Pose& T, const PinholeF& K, const DepthMap* hint,
           const float h = (*hint)(u, v);
           if (!(h > 0)) continue;
           const float sh = h * ray_len * inv_vs;
-          s0 = std::max(s0, sh - 1.5f * mu_vox);
-          s1 = std::min(s1, sh + 1.5f * mu_vox);
-          if (s0 >= s1) continue;
+          const float a = sh - 1.5f * mu_vox, b = sh + 1.5f * mu_vox;
+          if (a >= 0 && insideWithMargin(og + dg * a) && insideWithMargin(og + dg * b)) {
+            // Both ends inside the volume (nearly every pixel): clipping to
+            // the volume's box cannot shorten [a, b], so it is skipped; the
+            // margin is far above the clip's rounding, so s0, s1 are the
+            // same bits as with the clip.
+            s0 = a;
+            s1 = b;
+          } else {
+            if (!clipRay(og, dg, lo, hi, s0, s1)) continue;
+            s0 = std::max(s0, a);
+            s1 = std::min(s1, b);
+            if (s0 >= s1) continue;
+          }
+        } else if (!clipRay(og, dg, lo, hi, s0, s1)) {
+          continue;
         }
         float s = s0;
         float f_prev = 0, s_prev = 0;
@@ -360,7 +479,7 @@ void TsdfVolume::raycast(const Pose& T, const PinholeF& K, const DepthMap* hint,
         while (s < s1) {
           const Eigen::Vector3f g = og + dg * s;
           float f;
-          if (!sampleGrid(g, f)) {
+          if (!sampleBrickGrid(vox, n, nb, g, f)) {
             have_prev = false;
             const int bx = static_cast<int>(g.x() + 0.5f) / kBrick;
             const int by = static_cast<int>(g.y() + 0.5f) / kBrick;
@@ -383,12 +502,12 @@ void TsdfVolume::raycast(const Pose& T, const PinholeF& K, const DepthMap* hint,
             const float sz = refineZeroCrossing(s_prev, f_prev, s, f);
             const Eigen::Vector3f gz = og + dg * sz;
             float fxp, fxm, fyp, fym, fzp, fzm;
-            if (sampleGrid(gz + Eigen::Vector3f(1, 0, 0), fxp) &&
-                sampleGrid(gz - Eigen::Vector3f(1, 0, 0), fxm) &&
-                sampleGrid(gz + Eigen::Vector3f(0, 1, 0), fyp) &&
-                sampleGrid(gz - Eigen::Vector3f(0, 1, 0), fym) &&
-                sampleGrid(gz + Eigen::Vector3f(0, 0, 1), fzp) &&
-                sampleGrid(gz - Eigen::Vector3f(0, 0, 1), fzm)) {
+            if (sampleBrickGrid(vox, n, nb, gz + Eigen::Vector3f(1, 0, 0), fxp) &&
+                sampleBrickGrid(vox, n, nb, gz - Eigen::Vector3f(1, 0, 0), fxm) &&
+                sampleBrickGrid(vox, n, nb, gz + Eigen::Vector3f(0, 1, 0), fyp) &&
+                sampleBrickGrid(vox, n, nb, gz - Eigen::Vector3f(0, 1, 0), fym) &&
+                sampleBrickGrid(vox, n, nb, gz + Eigen::Vector3f(0, 0, 1), fzp) &&
+                sampleBrickGrid(vox, n, nb, gz - Eigen::Vector3f(0, 0, 1), fzm)) {
               const Eigen::Vector3f grad(fxp - fxm, fyp - fym, fzp - fzm);
               const float gn = grad.norm();
               if (gn > 1e-6f) {

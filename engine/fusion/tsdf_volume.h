@@ -2,8 +2,11 @@
 // A dense TSDF volume of compact voxels (int16 TSDF, uint16 weight) with a
 // brick map (8^3 voxels a brick) that records which parts were ever observed,
 // so that integration visits only the bricks near the measured surface and
-// the raycast skips unobserved space brick by brick.
+// the raycast skips unobserved space brick by brick. Voxels are stored brick
+// after brick (8^3 = 2 KiB contiguous), so integrating a brick reads and
+// writes one block of memory instead of 64 cache lines on 8 pages.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -78,9 +81,33 @@ struct TsdfOptions {
   int normal_radius_px = 2;
 };
 
+namespace detail {
+/// Memory for the volume's per-voxel arrays (tens of MiB): 2 MiB aligned and
+/// asked of the kernel as transparent huge pages, so that the integration's
+/// and raycast's scattered accesses miss the TLB less. Page-aligned blocks
+/// for small sizes. @throws std::bad_alloc.
+void* allocateVoxelMemory(std::size_t bytes);
+void freeVoxelMemory(void* p, std::size_t bytes);
+
+template <typename T>
+struct VoxelAllocator {
+  using value_type = T;
+  VoxelAllocator() = default;
+  template <typename U>
+  VoxelAllocator(const VoxelAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocateVoxelMemory(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { freeVoxelMemory(p, n * sizeof(T)); }
+  template <typename U>
+  bool operator==(const VoxelAllocator<U>&) const {
+    return true;
+  }
+};
+}  // namespace detail
+
 class TsdfVolume {
  public:
   static constexpr int kBrick = 8;
+  static_assert(kBrick == 8, "index() and the loops assume 8^3 bricks");
 
   /// @throws InputError when the parameters are invalid or the origin is not
   /// finite (place the volume before constructing it).
@@ -121,9 +148,7 @@ class TsdfVolume {
   /// any of the 8 surrounding voxels was never observed or outside.
   bool sample(const Eigen::Vector3f& p_world, float& tsdf) const;
 
-  const Voxel& voxel(int x, int y, int z) const {
-    return voxels_[static_cast<std::size_t>(x) + n_ * (static_cast<std::size_t>(y) + n_ * z)];
-  }
+  const Voxel& voxel(int x, int y, int z) const { return voxels_[index(x, y, z)]; }
   bool brickObserved(int bx, int by, int bz) const {
     return observed_[bx + nb_ * (by + nb_ * bz)] != 0;
   }
@@ -166,9 +191,15 @@ class TsdfVolume {
   float vs_ = 0;
   float mu_ = 0;
   Eigen::Vector3f origin_;
-  std::vector<Voxel> voxels_;
+  std::vector<Voxel, detail::VoxelAllocator<Voxel>> voxels_;
+  // Brick-major: brick (x / 8, y / 8, z / 8) in the brick map's order, then
+  // x, y, z inside the brick (x fastest).
   std::size_t index(int x, int y, int z) const {
-    return static_cast<std::size_t>(x) + n_ * (static_cast<std::size_t>(y) + n_ * z);
+    const std::size_t brick =
+        static_cast<std::size_t>(x >> 3) +
+        static_cast<std::size_t>(nb_) *
+            (static_cast<std::size_t>(y >> 3) + static_cast<std::size_t>(nb_) * (z >> 3));
+    return (brick << 9) + static_cast<std::size_t>((x & 7) | ((y & 7) << 3) | ((z & 7) << 6));
   }
   // Per voxel (TsdfOptions::mesh_near_voxels): the count of near samples and the
   // mean of their rays' world directions in units of 1/127; empty when off.
@@ -177,8 +208,8 @@ class TsdfVolume {
     std::int8_t dir[3] = {0, 0, 0};
   };
   static_assert(sizeof(NearVoxel) == 4, "one word a voxel");
-  std::vector<NearVoxel> near_;
-  std::vector<std::uint8_t> observed_;       // per brick, ever integrated
+  std::vector<NearVoxel, detail::VoxelAllocator<NearVoxel>> near_;  // same order as voxels_
+  std::vector<std::uint8_t> observed_;                              // per brick, ever integrated
   std::vector<std::uint8_t> frame_mark_;     // per brick, scratch of one integrate call
   std::vector<int> frame_bricks_;            // bricks of the last integrate call
   std::vector<std::uint16_t> pixel_weight_;  // per pixel of the frame being fused, fixed point

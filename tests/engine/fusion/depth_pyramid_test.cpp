@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "synthetic_scene.h"
@@ -37,6 +38,36 @@ TEST(DepthPyramid, BilateralFilterSmoothsNoiseAndKeepsEdges) {
   for (int v = 10; v < 414; ++v) {
     EXPECT_NEAR(out(255, v), 1.0f, 0.01f);
     EXPECT_NEAR(out(256, v), 1.3f, 0.01f);
+  }
+}
+
+TEST(DepthPyramid, VectorisedBilateralFilterGivesTheSameBitsAsThePerPixelLoop) {
+  // A noisy slanted surface with a step, holes and a ragged border: every
+  // kind of window (edge, hole, border) in both paths.
+  DepthMap in;
+  in.resize(203, 61);  // not a multiple of the 8-pixel lanes
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.004f);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u) {
+      const float d = (u < 90 ? 0.8f : 1.1f) + 0.002f * v + noise(rng);
+      in(u, v) = uniform(rng) < 0.08f ? 0.0f : d;
+    }
+  for (int radius : {2, 3}) {
+    FilterParams fp;
+    fp.radius_px = radius;
+    DepthMap fast, plain;
+    bilateralFilter(in, fp, fast, true);
+    bilateralFilter(in, fp, plain, false);
+    ASSERT_EQ(fast.data.size(), plain.data.size());
+    int differing = 0, filtered = 0;
+    for (std::size_t i = 0; i < plain.data.size(); ++i) {
+      differing += std::memcmp(&fast.data[i], &plain.data[i], sizeof(float)) != 0;
+      filtered += plain.data[i] > 0 && plain.data[i] != in.data[i];
+    }
+    EXPECT_EQ(differing, 0) << "radius " << radius;
+    EXPECT_GT(filtered, in.width * in.height / 2) << "the filter must have done something";
   }
 }
 

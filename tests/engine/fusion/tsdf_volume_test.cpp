@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "engine/core/error.h"
 #include "engine/fusion/depth_pyramid.h"
 #include "engine/fusion/kinect_fusion.h"
@@ -165,6 +168,58 @@ TEST(TsdfVolume, SphereFromEightViewsIsRightWithinAVoxel) {
   EXPECT_GT(same, both * 99 / 100);
 }
 
+TEST(TsdfVolume, SampleIsTheTrilinearOfItsEightVoxelsAlsoAcrossBricks) {
+  // Voxels are stored brick after brick: a cell whose corners lie in two,
+  // four or eight bricks must read the same voxels as voxel(x, y, z).
+  test::Scene scene;
+  const Eigen::Vector3d c(0, 0, 0.1);
+  scene.spheres.push_back({c, 0.1});
+  const CameraIntrinsics K = test::testCamera();
+  TsdfVolume vol(smallVolume(c, 64, 0.005));
+  for (int i = 0; i < 4; ++i) {
+    const double a = i * M_PI / 2;
+    integrateView(vol, scene, K,
+                  lookAt(c + Eigen::Vector3d(0.6 * std::cos(a), 0.6 * std::sin(a), 0.3), c));
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> at(0.0f, static_cast<float>(vol.resolution() - 1));
+  int compared = 0, across = 0, missing = 0;
+  for (int k = 0; k < 200000 && compared < 4000; ++k) {
+    // The grid point as sample() computes it from the world point.
+    const Eigen::Vector3f p_world =
+        vol.origin() + vol.voxelSize() * Eigen::Vector3f(at(rng), at(rng), at(rng));
+    const Eigen::Vector3f g = (p_world - vol.origin()) / vol.voxelSize();
+    const int x = static_cast<int>(std::floor(g.x())), y = static_cast<int>(std::floor(g.y())),
+              z = static_cast<int>(std::floor(g.z()));
+    if (x < 0 || y < 0 || z < 0 || x + 1 >= vol.resolution() || y + 1 >= vol.resolution() ||
+        z + 1 >= vol.resolution())
+      continue;
+    float corner[8];
+    bool observed = true;
+    for (int i = 0; i < 8; ++i) {
+      const Voxel& vx = vol.voxel(x + (i & 1), y + ((i >> 1) & 1), z + ((i >> 2) & 1));
+      observed = observed && vx.weight > 0;
+      corner[i] = decodeTsdf(vx.tsdf);
+    }
+    float f = 0;
+    const bool ok = vol.sample(p_world, f);
+    if (!observed) {
+      missing += ok;
+      continue;
+    }
+    ASSERT_TRUE(ok) << g.transpose();
+    EXPECT_FLOAT_EQ(f, trilinear(corner, g.x() - std::floor(g.x()), g.y() - std::floor(g.y()),
+                                 g.z() - std::floor(g.z())))
+        << g.transpose();
+    ++compared;
+    across +=
+        x % TsdfVolume::kBrick == 7 || y % TsdfVolume::kBrick == 7 || z % TsdfVolume::kBrick == 7;
+  }
+  EXPECT_EQ(missing, 0) << "a cell with an unobserved corner has no sample";
+  EXPECT_GE(compared, 4000);
+  EXPECT_GT(across, 400) << "cells across brick borders must be among those compared";
+}
+
 TEST(TsdfVolume, WeightIsCappedAtWAlpha) {
   test::Scene scene;
   scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.6});
@@ -301,6 +356,20 @@ TEST(TsdfKernels, WeightedUpdateIsTheWeightedAverage) {
   v = updateVoxel(v, 0.0f, kWeightUnit + kWeightUnit / 4, kWeightUnit + kWeightUnit / 4);
   EXPECT_NEAR(decodeTsdf(v.tsdf), 0.4f, 1e-4f);
   EXPECT_EQ(v.weight, kWeightUnit + kWeightUnit / 4);
+}
+
+TEST(TsdfKernels, RoundNearestIsLrintf) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> any(-5000.0f, 5000.0f);
+  for (int i = 0; i < 10000; ++i) {
+    const float f = any(rng);
+    ASSERT_EQ(roundNearest(f), std::lrintf(f)) << f;
+  }
+  // Ties go to even, as lrintf's default rounding mode.
+  for (float f : {0.5f, 1.5f, 2.5f, -0.5f, -1.5f, 32766.5f, -32767.5f})
+    EXPECT_EQ(roundNearest(f), std::lrintf(f)) << f;
+  EXPECT_EQ(roundNearest(2.5f), 2);
+  EXPECT_EQ(roundNearest(3.5f), 4);
 }
 
 TEST(TsdfKernels, UpdateIsTheRunningAverage) {
