@@ -4,6 +4,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include "engine/core/error.h"
@@ -153,23 +154,7 @@ HardwarePoseEstimator::HardwarePoseEstimator(const SessionManifest& manifest,
   available_ = true;
   use_imu_ = options.use_imu && imu.size() >= 2;
 
-  // The error model's constants: the manifest's datasheet figures where
-  // recorded (the simulator writes them; a live recorder writes its
-  // sensors'), else the figures of the paper's parts (docs/simulator.md).
-  const nlohmann::json& sen = manifest.sensor;
-  const double kDeg = M_PI / 180.0;
-  gyro_arw_rad_per_sqrt_s_ =
-      manifestNumber(sen, {"imu", "gyro", "noise_density_dps_per_sqrt_hz"}, 0.03) * kDeg;
-  // What the compass leaves of the gyro bias between two corrections.
-  gyro_bias_residual_radps_ = 0.02 * kDeg;
-  const double imu_rate = manifestNumber(sen, {"imu", "rate_hz"}, 100.0);
-  const double g = manifestNumber(sen, {"imu", "accel", "gravity_mps2"}, 9.80665);
-  const double accel_noise = manifestNumber(sen, {"imu", "accel", "noise_mg"}, 3.0) * 9.80665e-3;
-  attitude_floor_rad_ =
-      accel_noise / g * std::sqrt(std::max(options.filter.kp_accel, 1e-3) / (2 * imu_rate));
-  // Slip fluctuation per wheel (relative); the mean of two wheels.
-  speed_sigma_rel_ = manifestNumber(manifest.robot, {"slip", "sigma"}, 0.004) / std::sqrt(2.0);
-  tick_sigma_m_ = rig_.wheels.metresPerTick() / std::sqrt(12.0);
+  model_ = std::make_shared<const detail::ErrorModel>(detail::errorModel(manifest, rig_, options));
 
   if (options.mode == HardwarePoseMode::Legacy || !use_imu_)
     buildLegacy(manifest, imu, odometry, options);
@@ -282,6 +267,7 @@ void HardwarePoseEstimator::buildCausal(const SessionManifest& manifest,
       detail::tiltSigma(sigma_b, detail::accelPriorSeconds(sigma_b, g), st.driven_s, g);
   heading_sigma_rad_ = detail::headingSigma(tilt_sigma_rad_);
   scale_sigma_ = st.scale_sigma;
+  if (st.sigma_track && st.sigma_track->size() > 0) causal_sigma_ = st.sigma_track;
 }
 
 void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
@@ -521,22 +507,12 @@ std::optional<Pose> HardwarePoseEstimator::poseAt(double t_frame) const {
 
 std::optional<PoseSigma> HardwarePoseEstimator::sigmaAt(double t_frame) const {
   if (!poseAt(t_frame)) return std::nullopt;
-  const double d = distanceAt(t_frame - clock_offset_s_);
-  const double lever = rig_.T_base_camera.translation().norm();
-  PoseSigma s;
-  s.rotation_rad = Eigen::Vector3d(tilt_sigma_rad_, tilt_sigma_rad_, heading_sigma_rad_);
-  // Along the path: the scale's error and the slip's random walk (0.5 s
-  // correlation, about 2.5 cm of travel); across: the heading's error over
-  // the distance (bounded by the compass, so at most the circle's diameter);
-  // both: the tripod carried by the tilt's error; up: the floor's unknown
-  // height at the start and its slope's error.
-  const double along2 =
-      std::pow(scale_sigma_ * d, 2) + speed_sigma_rel_ * speed_sigma_rel_ * d * 0.025;
-  const double cross2 = std::pow(heading_sigma_rad_ * std::min(d, 2 * rig_.circle_radius_m), 2);
-  const double lever2 = std::pow(lever * tilt_sigma_rad_, 2) + 2 * tick_sigma_m_ * tick_sigma_m_;
-  const double h = std::sqrt(0.5 * (along2 + cross2) + lever2);
-  s.translation_m = Eigen::Vector3d(h, h, std::hypot(0.003, tilt_sigma_rad_ * std::min(d, 1.0)));
-  return s;
+  const double t = t_frame - clock_offset_s_;
+  // Causal: what the running calibrations knew at t; else the final ones.
+  const detail::CalibrationSigma c =
+      causal_sigma_ ? detail::causalCalibrationSigma(*causal_sigma_, t)
+                    : detail::CalibrationSigma{tilt_sigma_rad_, heading_sigma_rad_, scale_sigma_};
+  return detail::absoluteSigma(*model_, c, distanceAt(t));
 }
 
 std::optional<HardwareMotion> HardwarePoseEstimator::motionBetween(double t0_frame,
@@ -546,37 +522,17 @@ std::optional<HardwareMotion> HardwarePoseEstimator::motionBetween(double t0_fra
   if (!p0 || !p1) return std::nullopt;
   HardwareMotion m;
   m.delta = p0->inverse() * *p1;
-  const double dt = std::fabs(t1_frame - t0_frame);
-  const double d =
-      std::fabs(distanceAt(t1_frame - clock_offset_s_) - distanceAt(t0_frame - clock_offset_s_));
-  // Rotation: the gyro's angle random walk and residual bias over dt, plus
-  // the noise the filter's corrections put on each end (decorrelated after
-  // about 1 / kp); the legacy pose also carries its uncorrected tilt offset
-  // unchanged, which cancels in a motion.
-  const double gyro2 = gyro_arw_rad_per_sqrt_s_ * gyro_arw_rad_per_sqrt_s_ * dt +
-                       std::pow(gyro_bias_residual_radps_ * dt, 2);
-  const double ends = 2 * (1 - std::exp(-dt));
-  const double tilt2 = gyro2 + ends * attitude_floor_rad_ * attitude_floor_rad_;
-  const double yaw2 = gyro2 + ends * std::pow(2.5 * attitude_floor_rad_, 2);
-  m.sigma.rotation_rad = Eigen::Vector3d(std::sqrt(tilt2), std::sqrt(tilt2), std::sqrt(yaw2));
-  // Translation in the base's (along, across, up) axes at the first pose.
-  const double tick2 = 2 * tick_sigma_m_ * tick_sigma_m_;
-  const double scale_err = planar_ ? 0.01 + scale_sigma_ : scale_sigma_;
-  const double along2 = std::pow((speed_sigma_rel_ + scale_err) * d, 2) + tick2;
-  const double across2 = yaw2 * d * d / 4 + tick2;
-  const double up2 = tilt2 * d * d / 4 + (planar_ ? std::pow(0.04 * d, 2) : 0.0);
-  // The tripod: the camera moves with the base's rotation error over the lever.
-  const double lever = rig_.T_base_camera.translation().norm();
-  const double lever2 = lever * lever * tilt2 + (planar_ ? std::pow(0.04 * lever * d, 2) : 0.0);
-  const Eigen::Matrix3d Rb = p0->linear() * rig_.T_base_camera.linear().transpose();
-  Eigen::Vector3d f = Rb.col(0);
-  f.z() = 0;
-  f = f.norm() > 1e-9 ? Eigen::Vector3d(f.normalized()) : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d l = Eigen::Vector3d::UnitZ().cross(f);
-  const Eigen::Matrix3d C = along2 * f * f.transpose() + across2 * l * l.transpose() +
-                            up2 * Eigen::Vector3d::UnitZ() * Eigen::Vector3d::UnitZ().transpose() +
-                            lever2 * Eigen::Matrix3d::Identity();
-  m.sigma.translation_m = C.diagonal().cwiseSqrt();
+  const double t0 = t0_frame - clock_offset_s_, t1 = t1_frame - clock_offset_s_;
+  const double d = std::fabs(distanceAt(t1) - distanceAt(t0));
+  // Causal: the running scale's error at the step's end.
+  double scale_sigma = scale_sigma_, tilt = 0, yaw = 0;
+  if (causal_sigma_) {
+    scale_sigma = causal_sigma_->scale[causal_sigma_->sampleAt(std::max(t0, t1))];
+    std::tie(tilt, yaw) = detail::causalMotionTerms(*causal_sigma_, *model_, std::min(t0, t1),
+                                                    std::max(t0, t1), d);
+  }
+  m.sigma = detail::motionSigma(*model_, std::fabs(t1_frame - t0_frame), d, planar_, scale_sigma,
+                                *p0, rig_.T_base_camera.linear(), tilt, yaw);
   return m;
 }
 

@@ -24,6 +24,7 @@
 // tripod by the IMU's tilt (the lever arm of a 1.2 m tripod on a 1 degree
 // slope is 2 cm).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,11 @@
 #include "engine/session/session.h"
 
 namespace headscan::fusion {
+
+namespace detail {
+struct ErrorModel;        // hardware_pose_detail.h
+struct CausalSigmaTrack;  // hardware_pose_detail.h
+}  // namespace detail
 
 /// The robot and its sensor mount, as the session manifest's `robot` object
 /// gives them (the simulator and a live recorder write the same fields):
@@ -197,15 +203,14 @@ class HardwarePoseEstimator {
   std::vector<Sample> base_;
   std::vector<Attitude> attitude_;
   HardwareCalibration calibration_;
-  // Error model (see HardwareMotion), from the manifest's sensor fields or datasheet defaults.
-  double gyro_arw_rad_per_sqrt_s_ = 0;
-  double gyro_bias_residual_radps_ = 0;
-  double attitude_floor_rad_ = 0;
+  // Error model (see HardwareMotion), from the manifest's sensor fields or
+  // datasheet defaults (detail::errorModel), and the calibrations' sigmas.
+  std::shared_ptr<const detail::ErrorModel> model_;
   double tilt_sigma_rad_ = 0;
   double heading_sigma_rad_ = 0;
-  double speed_sigma_rel_ = 0;
   double scale_sigma_ = 0;
-  double tick_sigma_m_ = 0;
+  // Causal mode: the running calibrations' sigmas over time (the stream's).
+  std::shared_ptr<const detail::CausalSigmaTrack> causal_sigma_;
 };
 
 /// The camera pose of a base pose on a flat floor.

@@ -135,10 +135,13 @@ inline bool manifestCompass(const nlohmann::json& sensor, Eigen::Vector3d* hard_
 /// towards the IMU's: from `previous` towards `value` over `dt` seconds,
 /// with the time constant `tau_s` stretched by the IMU heading's variance
 /// (`sigma_heading` against its settled 0.005 rad).
+inline double headingBlendGain(double dt, double tau_s, double sigma_heading) {
+  const double tau = tau_s * std::pow(sigma_heading / 0.005, 2);
+  return std::min(1.0, dt / tau);
+}
 inline double headingBlendStep(double previous, double value, double dt, double tau_s,
                                double sigma_heading) {
-  const double tau = tau_s * std::pow(sigma_heading / 0.005, 2);
-  const double a = std::min(1.0, dt / tau);
+  const double a = headingBlendGain(dt, tau_s, sigma_heading);
   return previous + a * (value - previous);
 }
 
@@ -203,6 +206,208 @@ Eigen::Quaterniond interpolateAttitude(std::size_t n, const Time& t_of, const Ro
   const double t0 = t_of(lo - 1), t1 = t_of(lo);
   const double a = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
   return q_of(lo - 1).slerp(a, q_of(lo)).normalized();
+}
+
+/// The error model's constants (see HardwareMotion): the manifest's
+/// datasheet figures where recorded (the simulator writes them; a live
+/// recorder writes its sensors'), else the figures of the paper's parts
+/// (docs/simulator.md).
+struct ErrorModel {
+  double gyro_arw_rad_per_sqrt_s = 0;
+  double gyro_bias_residual_radps = 0;  // what the compass leaves of the bias between corrections
+  double attitude_floor_rad = 0;        // the filter's accelerometer-noise floor
+  double speed_sigma_rel = 0;           // slip fluctuation of the mean of the two wheels
+  double tick_sigma_m = 0;              // encoder quantisation
+  double lever_m = 0;                   // base origin to camera (the tripod)
+  double circle_radius_m = 1;
+  double track_m = 0.3;  // between the wheels
+};
+
+inline ErrorModel errorModel(const SessionManifest& manifest, const RobotRig& rig,
+                             const HardwarePoseOptions& options) {
+  const nlohmann::json& sen = manifest.sensor;
+  const double kDeg = M_PI / 180.0;
+  ErrorModel e;
+  e.gyro_arw_rad_per_sqrt_s =
+      manifestNumber(sen, {"imu", "gyro", "noise_density_dps_per_sqrt_hz"}, 0.03) * kDeg;
+  e.gyro_bias_residual_radps = 0.02 * kDeg;
+  const double imu_rate = manifestNumber(sen, {"imu", "rate_hz"}, 100.0);
+  const double g = manifestNumber(sen, {"imu", "accel", "gravity_mps2"}, 9.80665);
+  const double accel_noise = manifestNumber(sen, {"imu", "accel", "noise_mg"}, 3.0) * 9.80665e-3;
+  e.attitude_floor_rad =
+      accel_noise / g * std::sqrt(std::max(options.filter.kp_accel, 1e-3) / (2 * imu_rate));
+  // Slip fluctuation per wheel (relative); the mean of two wheels.
+  e.speed_sigma_rel = manifestNumber(manifest.robot, {"slip", "sigma"}, 0.004) / std::sqrt(2.0);
+  e.tick_sigma_m = rig.wheels.metresPerTick() / std::sqrt(12.0);
+  e.lever_m = rig.T_base_camera.translation().norm();
+  e.circle_radius_m = rig.circle_radius_m;
+  e.track_m = rig.wheels.track_m;
+  return e;
+}
+
+/// How well the calibrations are known at one time: the tilt's and the
+/// heading's 1-sigma (radians) and the slip scale's.
+struct CalibrationSigma {
+  double tilt_rad = 0;
+  double heading_rad = 0;
+  double scale = 0;
+  /// The height's error from the tilt over the travel (metres); negative:
+  /// the tilt over at most one metre (a tilt known from the start).
+  double tilt_height_m = -1;
+};
+
+/// 1-sigma per world axis of the absolute pose after `distance_m` of
+/// travel since the start (HardwarePoseEstimator::sigmaAt).
+inline PoseSigma absoluteSigma(const ErrorModel& e, const CalibrationSigma& c, double distance_m) {
+  const double d = distance_m;
+  PoseSigma s;
+  s.rotation_rad = Eigen::Vector3d(c.tilt_rad, c.tilt_rad, c.heading_rad);
+  // Along the path: the scale's error and the slip's random walk (0.5 s
+  // correlation, about 2.5 cm of travel); across: the heading's error over
+  // the distance (bounded by the compass, so at most the circle's diameter);
+  // both: the tripod carried by the tilt's error; up: the floor's unknown
+  // height at the start and its slope's error.
+  const double along2 =
+      std::pow(c.scale * d, 2) + e.speed_sigma_rel * e.speed_sigma_rel * d * 0.025;
+  const double cross2 = std::pow(c.heading_rad * std::min(d, 2 * e.circle_radius_m), 2);
+  const double lever2 = std::pow(e.lever_m * c.tilt_rad, 2) + 2 * e.tick_sigma_m * e.tick_sigma_m;
+  const double h = std::sqrt(0.5 * (along2 + cross2) + lever2);
+  const double up = c.tilt_height_m >= 0 ? c.tilt_height_m : c.tilt_rad * std::min(d, 1.0);
+  s.translation_m = Eigen::Vector3d(h, h, std::hypot(0.003, up));
+  return s;
+}
+
+/// 1-sigma per world axis of the motion over `dt` seconds and `distance_m`
+/// of travel from the camera pose `T0` (HardwarePoseEstimator::motionBetween):
+/// gyro angle random walk and residual bias, the filter's correction noise
+/// at both ends (decorrelated after about 1 / kp), encoder quantisation,
+/// slip fluctuation and scale error, the tilt over the tripod's lever arm.
+/// `planar`: the legacy dead reckoning (flat-floor lever arm, raw scale).
+/// `extra_tilt_rad`, `extra_yaw_rad`: what a causal estimate adds over the
+/// interval (causalMotionTerms), in quadrature; 0 offline.
+inline PoseSigma motionSigma(const ErrorModel& e, double dt, double distance_m, bool planar,
+                             double scale_sigma, const Pose& T0, const Eigen::Matrix3d& R_mount,
+                             double extra_tilt_rad = 0, double extra_yaw_rad = 0) {
+  const double d = distance_m;
+  PoseSigma s;
+  // The legacy pose also carries its uncorrected tilt offset unchanged,
+  // which cancels in a motion.
+  const double gyro2 = e.gyro_arw_rad_per_sqrt_s * e.gyro_arw_rad_per_sqrt_s * dt +
+                       std::pow(e.gyro_bias_residual_radps * dt, 2);
+  const double ends = 2 * (1 - std::exp(-dt));
+  const double tilt2 =
+      gyro2 + ends * e.attitude_floor_rad * e.attitude_floor_rad + extra_tilt_rad * extra_tilt_rad;
+  const double yaw2 =
+      gyro2 + ends * std::pow(2.5 * e.attitude_floor_rad, 2) + extra_yaw_rad * extra_yaw_rad;
+  s.rotation_rad = Eigen::Vector3d(std::sqrt(tilt2), std::sqrt(tilt2), std::sqrt(yaw2));
+  // Translation in the base's (along, across, up) axes at the first pose.
+  const double tick2 = 2 * e.tick_sigma_m * e.tick_sigma_m;
+  const double scale_err = planar ? 0.01 + scale_sigma : scale_sigma;
+  const double along2 = std::pow((e.speed_sigma_rel + scale_err) * d, 2) + tick2;
+  const double across2 = yaw2 * d * d / 4 + tick2;
+  const double up2 = tilt2 * d * d / 4 + (planar ? std::pow(0.04 * d, 2) : 0.0);
+  // The tripod: the camera moves with the base's rotation error over the lever.
+  const double lever2 =
+      e.lever_m * e.lever_m * tilt2 + (planar ? std::pow(0.04 * e.lever_m * d, 2) : 0.0);
+  const Eigen::Matrix3d Rb = T0.linear() * R_mount.transpose();
+  Eigen::Vector3d f = Rb.col(0);
+  f.z() = 0;
+  f = f.norm() > 1e-9 ? Eigen::Vector3d(f.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d l = Eigen::Vector3d::UnitZ().cross(f);
+  const Eigen::Matrix3d C = along2 * f * f.transpose() + across2 * l * l.transpose() +
+                            up2 * Eigen::Vector3d::UnitZ() * Eigen::Vector3d::UnitZ().transpose() +
+                            lever2 * Eigen::Matrix3d::Identity();
+  s.translation_m = C.diagonal().cwiseSqrt();
+  return s;
+}
+
+/// What the causal calibrations know at each encoder sample, for the
+/// causal sigmas (HardwarePoseStream keeps it; the batch estimator in Causal
+/// mode takes it over with the stream's state).
+struct CausalSigmaTrack {
+  double sigma_b = 0;  // accelerometer offset prior, m/s^2
+  double T0 = 0;       // accelPriorSeconds of it
+  double g = 9.80665;
+  double t_still_end = 0;  // the last still encoder sample (board clock)
+  std::vector<double> t;   // encoder sample times
+  /// The slip scale's 1-sigma integrated over the travel and over the
+  /// wheels' heading change so far: the running scale steered every step
+  /// with the error it had then, and a position or heading integrated from
+  /// those steps keeps that error (metres, radians).
+  std::vector<double> along_m, heading_rad;
+  std::vector<double> distance_m;  // floor distance travelled (scaled)
+  std::vector<double> scale;       // the running slip scale's 1-sigma there
+  /// How much of the heading is still the wheels' (the product of the
+  /// heading blend's 1 - gain so far; 1 without the blend).
+  std::vector<double> wheel_weight;
+  std::size_t size() const { return t.size(); }
+  void push(double t_j, double along, double heading, double distance, double scale_sigma,
+            double wheels) {
+    t.push_back(t_j);
+    along_m.push_back(along);
+    heading_rad.push_back(heading);
+    distance_m.push_back(distance);
+    scale.push_back(scale_sigma);
+    wheel_weight.push_back(wheels);
+  }
+  void resize(std::size_t n) {
+    for (auto* v : {&t, &along_m, &heading_rad, &distance_m, &scale, &wheel_weight})
+      v->resize(n);
+  }
+  void reserve(std::size_t n) {
+    for (auto* v : {&t, &along_m, &heading_rad, &distance_m, &scale, &wheel_weight})
+      v->reserve(n);
+  }
+  void clear() { resize(0); }
+  /// The last sample at or before `t_board` (the first one before them all).
+  std::size_t sampleAt(double t_board) const {
+    const std::size_t k = firstAtOrAfter(
+        t.size(), [&](std::size_t j) { return t[j]; }, t_board);
+    return std::min(t.size() - 1, k == 0 ? std::size_t(0) : k - 1);
+  }
+};
+
+/// The causal calibrations' 1-sigma at board time `t` (from the encoder
+/// samples of `track` up to t): the tilt as the running accelerometer
+/// offset knew it after the driving so far, the heading from the compass
+/// through that tilt and from the wheels through the slip scale's error
+/// so far, the scale as the along-path error over the distance.
+inline CalibrationSigma causalCalibrationSigma(const CausalSigmaTrack& track, double t) {
+  CalibrationSigma c;
+  const double driven = std::max(0.0, t - track.t_still_end);
+  c.tilt_rad = tiltSigma(track.sigma_b, track.T0, driven, track.g);
+  const std::size_t j = track.sampleAt(t);
+  // The heading is the wheels' pulled towards the compass's by the blend
+  // (whose time constant grows with the compass's variance, so in the first
+  // loop it stays mostly the wheels'): each error weighed by its share.
+  const double w = track.wheel_weight[j];
+  c.heading_rad =
+      std::hypot(w * std::max(track.heading_rad[j], 0.002), (1 - w) * headingSigma(c.tilt_rad));
+  c.scale = track.distance_m[j] > 1e-9 ? track.along_m[j] / track.distance_m[j] : 0.0;
+  // The height integrates the travel along the estimated forward axis, so
+  // the running offset's pitch error leaves a height error that stays: for
+  // a running mean of the floor's tilt process (the prior's own model) its
+  // integral over the path grows as sqrt(2) * tilt sigma * distance.
+  c.tilt_height_m = std::sqrt(2.0) * c.tilt_rad * track.distance_m[j];
+  return c;
+}
+
+/// What a causal estimate adds to the motion's rotation error between
+/// board times t0 < t1 over `distance_m` (motionSigma's extra terms): the
+/// running accelerometer offset moves the tilt by about its own error
+/// times dt / (T0 + driven) over the interval, and at a frame's time scale
+/// the causal heading follows the wheels (their quantisation and slip
+/// fluctuation over the track). Returns {tilt, yaw} 1-sigma, radians.
+inline std::pair<double, double> causalMotionTerms(const CausalSigmaTrack& track,
+                                                   const ErrorModel& e, double t0, double t1,
+                                                   double distance_m) {
+  const double driven = std::max(0.0, t1 - track.t_still_end);
+  const double tilt = tiltSigma(track.sigma_b, track.T0, driven, track.g) * std::fabs(t1 - t0) /
+                      (track.T0 + driven);
+  const double yaw = std::sqrt(2 * e.tick_sigma_m * e.tick_sigma_m +
+                               std::pow(2 * e.speed_sigma_rel * distance_m, 2)) /
+                     e.track_m;
+  return {std::isfinite(tilt) ? tilt : 0.0, yaw};
 }
 
 }  // namespace headscan::fusion::detail

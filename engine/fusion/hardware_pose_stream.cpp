@@ -22,7 +22,11 @@ HardwarePoseStream::HardwarePoseStream(const SessionManifest& manifest,
     : manifest_(manifest), options_(options) {
   options_.mode = HardwarePoseMode::Causal;
   robot_ = manifest.robot.is_object() && !manifest.robot.empty();
-  if (robot_) rig_ = RobotRig::fromJson(manifest.robot, "manifest.json robot");
+  if (robot_) {
+    rig_ = RobotRig::fromJson(manifest.robot, "manifest.json robot");
+    model_ = std::make_shared<detail::ErrorModel>(detail::errorModel(manifest, rig_, options_));
+  }
+  track_ = std::make_shared<detail::CausalSigmaTrack>();
 }
 
 void HardwarePoseStream::addImu(const ImuSample& sample) {
@@ -66,20 +70,24 @@ void HardwarePoseStream::restart() {
   psi_imu_.clear();
   psi_w_.clear();
   lp_.clear();
+  wheel_w_.clear();
   corr_.clear();
   att_.clear();
   base_.clear();
   s_run_ = scale_ = 1.0;
   scale_sigma_ = travelled_ = 0;
+  along_sigma_ = wheel_heading_sigma_ = 0;
+  track_->clear();
   if (!running_) return;
   // One allocation each (a loop is 13,000 IMU samples: growing by doubling
   // and the page faults cost more than the filter).
   imu_t_.reserve(ni);
   raw_.reserve(ni);
   att_.reserve(ni);
-  for (auto* v : {&odo_t_, &dist_, &psi_odo_, &psi_imu_, &psi_w_, &lp_, &corr_})
+  for (auto* v : {&odo_t_, &dist_, &psi_odo_, &psi_imu_, &psi_w_, &lp_, &wheel_w_, &corr_})
     v->reserve(no);
   base_.reserve(no);
+  track_->reserve(no);
 
   Rm_ = rig_.T_base_camera.linear();
   // Up in the camera frame on a flat floor: the mount's, whatever the heading.
@@ -99,6 +107,10 @@ void HardwarePoseStream::restart() {
   sigma_b_ = detail::manifestNumber(sen, {"imu", "accel", "bias_sigma_mg"}, o.accel_bias_prior_mg) *
              9.80665e-3;
   T0_ = detail::accelPriorSeconds(sigma_b_, g_);
+  track_->sigma_b = sigma_b_;
+  track_->T0 = T0_;
+  track_->g = g_;
+  track_->t_still_end = t_still_end_;
   // The compass: the manifest's calibration (a causal estimate has no loop
   // to fit the hard iron on); the field from the first 0.3 s when not given.
   hard_iron_ = Eigen::Vector3d::Zero();
@@ -133,6 +145,7 @@ void HardwarePoseStream::restart() {
   const PlanarPose start = rig_.startPose();
   p_ = Eigen::Vector3d(start.x, start.y, 0.0);
   base_.push_back({odo_[0].t, p_, 0.0});
+  track_->push(odo_[0].t, 0.0, 0.0, 0.0, 0.0, 1.0);
   advance();
 }
 
@@ -187,15 +200,20 @@ void HardwarePoseStream::stepHeading(std::size_t j) const {
   if (j == 0) {
     psi_w_.push_back(psi);
     lp_.push_back(psi_imu_[0] - psi_w_[0]);
+    wheel_w_.push_back(1.0);
   } else {
     if (j > j0_)
       s_run_ = detail::slipScale(psi_odo_[j] - psi_odo_[j0_], psi_imu_[j] - psi_imu_[j0_],
                                  headingSigmaAt(odo_t_[j]), prior_info_)
                    .first;
     psi_w_.push_back(psi_w_[j - 1] + s_run_ * (psi_odo_[j] - psi_odo_[j - 1]));
-    lp_.push_back(detail::headingBlendStep(
-        lp_[j - 1], psi_imu_[j] - psi_w_[j], std::fabs(odo_t_[j] - odo_t_[j - 1]),
-        options_.heading_odometry_tau_s, headingSigmaAt(odo_t_[j])));
+    const double dt = std::fabs(odo_t_[j] - odo_t_[j - 1]), sh = headingSigmaAt(odo_t_[j]);
+    lp_.push_back(detail::headingBlendStep(lp_[j - 1], psi_imu_[j] - psi_w_[j], dt,
+                                           options_.heading_odometry_tau_s, sh));
+    wheel_w_.push_back(corrections_
+                           ? wheel_w_[j - 1] * (1 - detail::headingBlendGain(
+                                                        dt, options_.heading_odometry_tau_s, sh))
+                           : 1.0);
   }
   corr_.push_back(psi_w_[j] + lp_[j] - psi_imu_[j]);
 }
@@ -227,6 +245,10 @@ void HardwarePoseStream::stepPosition(std::size_t j) const {
   p_ += ds * Rb.col(0);
   travelled_ += std::fabs(ds);
   base_.push_back({odo_t_[j], p_, travelled_});
+  along_sigma_ += scale_sigma_ * std::fabs(ds);
+  wheel_heading_sigma_ += scale_sigma_ * std::fabs(psi_odo_[j] - psi_odo_[j - 1]);
+  track_->push(odo_t_[j], along_sigma_, wheel_heading_sigma_, travelled_, scale_sigma_,
+               wheel_w_[j]);
 }
 
 void HardwarePoseStream::advance() {
@@ -263,6 +285,8 @@ void HardwarePoseStream::materialise() const {
   kept_scale_ = scale_;
   kept_scale_sigma_ = scale_sigma_;
   kept_travelled_ = travelled_;
+  kept_along_sigma_ = along_sigma_;
+  kept_wheel_heading_sigma_ = wheel_heading_sigma_;
   kept_p_ = p_;
   for (std::size_t j = kept_psi_; j < odo_t_.size(); ++j)
     stepHeading(j);
@@ -276,13 +300,17 @@ void HardwarePoseStream::drop() const {
   psi_imu_.resize(kept_psi_);
   psi_w_.resize(kept_psi_);
   lp_.resize(kept_psi_);
+  wheel_w_.resize(kept_psi_);
   corr_.resize(kept_psi_);
   att_.resize(kept_att_, Eigen::Quaterniond::Identity());
   base_.resize(kept_base_, Base{0, Eigen::Vector3d::Zero(), 0});
+  track_->resize(kept_base_);
   s_run_ = kept_s_run_;
   scale_ = kept_scale_;
   scale_sigma_ = kept_scale_sigma_;
   travelled_ = kept_travelled_;
+  along_sigma_ = kept_along_sigma_;
+  wheel_heading_sigma_ = kept_wheel_heading_sigma_;
   p_ = kept_p_;
 }
 
@@ -295,18 +323,90 @@ std::optional<Pose> HardwarePoseStream::poseAt(double t_frame) const {
     return batch.poseAt(t_frame);
   }
   materialise();
-  std::optional<Pose> out;
-  const double t = t_frame - manifest_.clock_offset_s;
-  if (!(t < base_.front().t - 0.05 || t > base_.back().t + 0.05)) {
-    auto it = std::lower_bound(base_.begin(), base_.end(), t,
-                               [](const Base& s, double x) { return s.t < x; });
-    const Base* s0 = it == base_.begin() ? &*it : &*(it - 1);
-    const Base* s1 = it == base_.end() ? &base_.back() : &*it;
-    out = detail::cameraPoseFromBase(rig_, attitudeAt(t), s0->t, s0->position, s1->t, s1->position,
-                                     t);
-  }
+  const std::optional<Pose> out = poseAtMaterialised(t_frame);
   drop();
   return out;
+}
+
+std::optional<Pose> HardwarePoseStream::poseAtMaterialised(double t_frame) const {
+  const double t = t_frame - manifest_.clock_offset_s;
+  if (t < base_.front().t - 0.05 || t > base_.back().t + 0.05) return std::nullopt;
+  auto it = std::lower_bound(base_.begin(), base_.end(), t,
+                             [](const Base& s, double x) { return s.t < x; });
+  const Base* s0 = it == base_.begin() ? &*it : &*(it - 1);
+  const Base* s1 = it == base_.end() ? &base_.back() : &*it;
+  return detail::cameraPoseFromBase(rig_, attitudeAt(t), s0->t, s0->position, s1->t, s1->position,
+                                    t);
+}
+
+double HardwarePoseStream::distanceAtMaterialised(double t) const {
+  // As HardwarePoseEstimator::distanceAt: linear between encoder samples.
+  auto it = std::lower_bound(base_.begin(), base_.end(), t,
+                             [](const Base& s, double x) { return s.t < x; });
+  if (it == base_.begin()) return it->distance;
+  if (it == base_.end()) return base_.back().distance;
+  const double a = it->t > (it - 1)->t ? (t - (it - 1)->t) / (it->t - (it - 1)->t) : 0.0;
+  return (it - 1)->distance + a * (it->distance - (it - 1)->distance);
+}
+
+PoseSigma HardwarePoseStream::sigmaAtMaterialised(double t_frame) const {
+  const double t = t_frame - manifest_.clock_offset_s;
+  return detail::absoluteSigma(*model_, detail::causalCalibrationSigma(*track_, t),
+                               distanceAtMaterialised(t));
+}
+
+std::optional<HardwareMotion> HardwarePoseStream::motionMaterialised(double t0_frame,
+                                                                     double t1_frame) const {
+  const auto p0 = poseAtMaterialised(t0_frame);
+  const auto p1 = poseAtMaterialised(t1_frame);
+  if (!p0 || !p1) return std::nullopt;
+  const double t0 = t0_frame - manifest_.clock_offset_s, t1 = t1_frame - manifest_.clock_offset_s;
+  HardwareMotion m;
+  m.delta = p0->inverse() * *p1;
+  const double d = std::fabs(distanceAtMaterialised(t1) - distanceAtMaterialised(t0));
+  // The scale's error that steered this step: the running one at its end.
+  const double scale_sigma = track_->scale[track_->sampleAt(std::max(t0, t1))];
+  const auto [tilt, yaw] =
+      detail::causalMotionTerms(*track_, *model_, std::min(t0, t1), std::max(t0, t1), d);
+  m.sigma = detail::motionSigma(*model_, std::fabs(t1_frame - t0_frame), d, false, scale_sigma, *p0,
+                                rig_.T_base_camera.linear(), tilt, yaw);
+  return m;
+}
+
+std::optional<PoseSigma> HardwarePoseStream::sigmaAt(double t_frame) const {
+  return frameAt(t_frame, std::nullopt).sigma;
+}
+
+std::optional<HardwareMotion> HardwarePoseStream::motionBetween(double t0_frame,
+                                                                double t1_frame) const {
+  if (!running_)
+    return HardwarePoseEstimator(manifest_, imu_, odo_, options_).motionBetween(t0_frame, t1_frame);
+  materialise();
+  auto m = motionMaterialised(t0_frame, t1_frame);
+  drop();
+  return m;
+}
+
+HardwarePoseStream::FrameHardware HardwarePoseStream::frameAt(
+    double t_frame, std::optional<double> t_prev_frame) const {
+  FrameHardware f;
+  if (!running_) {
+    const HardwarePoseEstimator batch(manifest_, imu_, odo_, options_);
+    f.pose = batch.poseAt(t_frame);
+    f.sigma = batch.sigmaAt(t_frame);
+    if (t_prev_frame)
+      if (auto m = batch.motionBetween(*t_prev_frame, t_frame)) f.motion_sigma = m->sigma;
+    return f;
+  }
+  materialise();
+  f.pose = poseAtMaterialised(t_frame);
+  if (f.pose) {
+    f.sigma = sigmaAtMaterialised(t_frame);
+    if (t_prev_frame)
+      if (auto m = motionMaterialised(*t_prev_frame, t_frame)) f.motion_sigma = m->sigma;
+  }
+  drop();
+  return f;
 }
 
 HardwarePoseStream::State HardwarePoseStream::takeState() {
@@ -322,6 +422,8 @@ HardwarePoseStream::State HardwarePoseStream::takeState() {
     s.calibration.turns = std::fabs(psi_odo_.back()) / (2 * M_PI);
     s.driven_s = res_t_;
     s.scale_sigma = scale_sigma_;
+    s.sigma_track = std::move(track_);
+    track_ = std::make_shared<detail::CausalSigmaTrack>();
     s.attitude_t = std::move(imu_t_);
     s.attitude = std::move(att_);
     s.base_t.reserve(base_.size());

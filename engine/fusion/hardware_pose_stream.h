@@ -22,6 +22,7 @@
 // two streams' samples were added (tests/engine/fusion/
 // hardware_pose_stream_test.cpp checks it).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,11 @@
 #include "engine/fusion/hardware_pose.h"
 
 namespace headscan::fusion {
+
+namespace detail {
+struct ErrorModel;
+struct CausalSigmaTrack;
+}  // namespace detail
 
 class HardwarePoseStream {
  public:
@@ -52,6 +58,28 @@ class HardwarePoseStream {
   /// Not safe to call from two threads at once on one stream: it appends
   /// its provisional tail to the running state and drops it again.
   std::optional<Pose> poseAt(double t_frame) const;
+  /// 1-sigma per world axis of poseAt(t_frame)'s error, causal: the
+  /// estimator's absolute error model fed with what the running
+  /// calibrations know at that time (the tilt after the driving so far, the
+  /// slip scale's error integrated over the travel and the wheels' heading
+  /// change so far); nothing when poseAt gives nothing. Equals the batch
+  /// estimator's sigmaAt in Causal mode on the samples so far.
+  std::optional<PoseSigma> sigmaAt(double t_frame) const;
+  /// The motion between two depth-clock times and its 1-sigma (the
+  /// estimator's motion error model with the running scale's sigma), as
+  /// HardwarePoseEstimator::motionBetween in Causal mode on the samples so
+  /// far; nothing when either pose is unavailable.
+  std::optional<HardwareMotion> motionBetween(double t0_frame, double t1_frame) const;
+  /// The pose at `t_frame` with its absolute sigma and, when `t_prev_frame`
+  /// is given, the motion's sigma since then: what a live scan gives
+  /// KinectFusion::processFrame each frame, from one pass over the
+  /// provisional tail instead of three.
+  struct FrameHardware {
+    std::optional<Pose> pose;
+    std::optional<PoseSigma> sigma;         // absolute (sigmaAt)
+    std::optional<PoseSigma> motion_sigma;  // since t_prev_frame (motionBetween)
+  };
+  FrameHardware frameAt(double t_frame, std::optional<double> t_prev_frame) const;
 
   std::size_t imuCount() const { return imu_.size(); }
   std::size_t odometryCount() const { return odo_.size(); }
@@ -73,6 +101,8 @@ class HardwarePoseStream {
     HardwareCalibration calibration;
     double driven_s = 0;     // seconds of driving the accelerometer offset was learnt over
     double scale_sigma = 0;  // 1-sigma of the last slip scale (0 before the robot moved)
+    /// The running calibrations' sigmas at each encoder sample (the causal sigmas).
+    std::shared_ptr<const detail::CausalSigmaTrack> sigma_track;
   };
   /// The State, moved out: the stream is left empty (no samples), as after
   /// construction. What the batch estimator takes.
@@ -98,6 +128,11 @@ class HardwarePoseStream {
   Eigen::Quaterniond rawAttitudeAt(double t) const;
   Eigen::Quaterniond attitudeAt(double t) const;
   double headingSigmaAt(double t) const;
+  // Between materialise() and drop().
+  std::optional<Pose> poseAtMaterialised(double t) const;
+  double distanceAtMaterialised(double t) const;
+  PoseSigma sigmaAtMaterialised(double t) const;
+  std::optional<HardwareMotion> motionMaterialised(double t0_frame, double t1_frame) const;
 
   SessionManifest manifest_;
   HardwarePoseOptions options_;
@@ -123,14 +158,19 @@ class HardwarePoseStream {
   std::vector<Eigen::Quaterniond> raw_;  // filter attitudes
   std::vector<double> odo_t_, dist_, psi_odo_;
   // Settled prefixes; materialise() appends the provisional rest.
-  mutable std::vector<double> psi_imu_, psi_w_, lp_, corr_;
+  mutable std::vector<double> psi_imu_, psi_w_, lp_, wheel_w_, corr_;
   mutable std::vector<Eigen::Quaterniond> att_;  // heading-corrected attitudes
   mutable std::vector<Base> base_;
   mutable double s_run_ = 1.0, scale_ = 1.0, scale_sigma_ = 0, travelled_ = 0;
+  mutable double along_sigma_ = 0, wheel_heading_sigma_ = 0;
   mutable Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
+  // The causal sigmas' inputs, one entry per position step (as base_).
+  std::shared_ptr<detail::ErrorModel> model_;
+  mutable std::shared_ptr<detail::CausalSigmaTrack> track_;
   // The settled sizes and running values while a provisional tail is in.
   mutable std::size_t kept_psi_ = 0, kept_att_ = 0, kept_base_ = 0;
   mutable double kept_s_run_ = 1.0, kept_scale_ = 1.0, kept_scale_sigma_ = 0, kept_travelled_ = 0;
+  mutable double kept_along_sigma_ = 0, kept_wheel_heading_sigma_ = 0;
   mutable Eigen::Vector3d kept_p_ = Eigen::Vector3d::Zero();
 };
 

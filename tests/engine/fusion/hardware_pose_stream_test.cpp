@@ -78,6 +78,16 @@ void expectSamePose(const std::optional<Pose>& a, const std::optional<Pose>& b, 
                                           << b->matrix();
 }
 
+void expectSameSigma(const std::optional<PoseSigma>& a, const std::optional<PoseSigma>& b,
+                     double t) {
+  ASSERT_EQ(a.has_value(), b.has_value()) << "t = " << t;
+  if (!a) return;
+  EXPECT_TRUE(a->rotation_rad == b->rotation_rad) << "t = " << t;
+  EXPECT_TRUE(a->translation_m == b->translation_m) << "t = " << t;
+  EXPECT_TRUE(a->rotation_rad.allFinite() && (a->rotation_rad.array() > 0).all()) << "t = " << t;
+  EXPECT_TRUE(a->translation_m.allFinite() && (a->translation_m.array() > 0).all()) << "t = " << t;
+}
+
 // Feeds both streams up to each frame time (as the live scan does), and
 // compares the stream's pose with a batch built on the samples so far,
 // at the frame time and at a few times around it.
@@ -103,6 +113,21 @@ void compareAlong(const Streams& s, double frame_period_s, int every,
     for (double dt : {0.0, -0.37, -0.011, 0.004, 0.03, 0.2}) {
       const double tf = t + s.manifest.clock_offset_s + dt;
       expectSamePose(stream.poseAt(tf), batch.poseAt(tf), tf);
+      // The causal sigmas too: the same model on the same running state.
+      expectSameSigma(stream.sigmaAt(tf), batch.sigmaAt(tf), tf);
+      const double tp = tf - every * frame_period_s;
+      const auto ms = stream.motionBetween(tp, tf);
+      const auto mb = batch.motionBetween(tp, tf);
+      ASSERT_EQ(ms.has_value(), mb.has_value()) << "t = " << tf;
+      if (ms) {
+        EXPECT_TRUE(ms->delta.matrix() == mb->delta.matrix()) << "t = " << tf;
+        expectSameSigma(ms->sigma, mb->sigma, tf);
+      }
+      // What the live scan asks each frame, in one call.
+      const HardwarePoseStream::FrameHardware f = stream.frameAt(tf, tp);
+      expectSamePose(f.pose, batch.poseAt(tf), tf);
+      expectSameSigma(f.sigma, batch.sigmaAt(tf), tf);
+      expectSameSigma(f.motion_sigma, mb ? std::optional<PoseSigma>(mb->sigma) : std::nullopt, tf);
     }
     ++compared;
   }
@@ -162,6 +187,42 @@ TEST(HardwarePoseStream, EqualsTheBatchSampleBySample) {
         expectSamePose(stream.poseAt(t + dt), batch.poseAt(t + dt), t + dt);
     }
   }
+}
+
+TEST(HardwarePoseStream, CausalSigmasFollowWhatTheRunningCalibrationsKnow) {
+  // Early in the loop the running accelerometer offset has little driving
+  // behind it: the tilt's sigma is large and shrinks as the robot drives;
+  // the height's sigma grows with the travel (the early pitch error stays
+  // in the integrated height); the motion's tilt sigma over one frame is
+  // larger early (the offset estimate still moves) than late.
+  const Streams s = simulated(7, 40.0);
+  HardwarePoseStream stream(s.manifest);
+  std::size_t i = 0, j = 0;
+  std::vector<PoseSigma> sig, mot;
+  for (double t : {3.0, 10.0, 39.0}) {
+    for (; i < s.imu.size() && s.imu[i].t <= t; ++i)
+      stream.addImu(s.imu[i]);
+    for (; j < s.odometry.size() && s.odometry[j].t <= t; ++j)
+      stream.addOdometry(s.odometry[j]);
+    const double tf = t + s.manifest.clock_offset_s;
+    const HardwarePoseStream::FrameHardware f = stream.frameAt(tf, tf - 1.0 / 30);
+    ASSERT_TRUE(f.pose && f.sigma && f.motion_sigma) << t;
+    sig.push_back(*f.sigma);
+    mot.push_back(*f.motion_sigma);
+  }
+  EXPECT_GT(sig[0].rotation_rad.x(), 1.5 * sig[2].rotation_rad.x());
+  EXPECT_GT(sig[1].rotation_rad.x(), sig[2].rotation_rad.x());
+  EXPECT_LT(sig[0].translation_m.z(), sig[2].translation_m.z());
+  EXPECT_GT(mot[0].rotation_rad.x(), 1.2 * mot[2].rotation_rad.x());
+  // The batch estimator's causal sigma at an early time is the running
+  // one, not the end of the session's: built on all 40 s, it gives the
+  // sigma the stream gave at 3 s.
+  HardwarePoseOptions causal;
+  causal.mode = HardwarePoseMode::Causal;
+  const HardwarePoseEstimator whole(s.manifest, s.imu, s.odometry, causal);
+  const auto early = whole.sigmaAt(3.0 + s.manifest.clock_offset_s);
+  ASSERT_TRUE(early);
+  EXPECT_NEAR(early->rotation_rad.x(), sig[0].rotation_rad.x(), 1e-12);
 }
 
 TEST(HardwarePoseStream, RefusesSamplesOutOfOrderAndHasNoPoseWithoutARobot) {
