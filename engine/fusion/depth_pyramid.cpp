@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -19,15 +20,21 @@ int depthToMetres(const DepthImage& raw, DepthMap& out) {
   const float scale = static_cast<float>(1.0 / raw.units_per_metre);
   const float lo = static_cast<float>(raw.intrinsics.min_depth_m);
   const float hi = static_cast<float>(raw.intrinsics.max_depth_m);
-  int valid = 0;
   const std::size_t count = std::min(raw.data.size(), out.data.size());
-  for (std::size_t i = 0; i < count; ++i) {
-    const float d = raw.data[i] * scale;
-    const bool ok = d >= lo && d <= hi && raw.data[i] != 0;
-    out.data[i] = ok ? d : 0.0f;
-    valid += ok;
-  }
-  return valid;
+  // In parallel: a serial pass over the frame is time that the second core
+  // waits through (every frame).
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, count, 8192), 0,
+      [&](const tbb::blocked_range<std::size_t>& r, int valid) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          const float d = raw.data[i] * scale;
+          const bool ok = d >= lo && d <= hi && raw.data[i] != 0;
+          out.data[i] = ok ? d : 0.0f;
+          valid += ok;
+        }
+        return valid;
+      },
+      [](int a, int b) { return a + b; });
 }
 
 void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth) {

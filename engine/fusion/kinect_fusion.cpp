@@ -1,10 +1,14 @@
 #include "engine/fusion/kinect_fusion.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "engine/core/error.h"
 #include "engine/fusion/pose_blend.h"
@@ -41,11 +45,21 @@ std::string frameRejectionReason(const DepthImage& depth, const CameraIntrinsics
     return "depth scale (units per metre) is not a positive number";
   const double lo = depth.intrinsics.min_depth_m * depth.units_per_metre;
   const double hi = depth.intrinsics.max_depth_m * depth.units_per_metre;
-  std::size_t zeros = 0, in_range = 0;
-  for (auto d : depth.data) {
-    zeros += d == 0;
-    in_range += d != 0 && d >= lo && d <= hi;
-  }
+  // Counted in parallel: this runs on every frame before anything else.
+  using Counts = std::pair<std::size_t, std::size_t>;  // zeros, in range
+  const auto [zeros, in_range] = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, depth.data.size(), 16384), Counts{0, 0},
+      [&](const tbb::blocked_range<std::size_t>& r, Counts c) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          const auto d = depth.data[i];
+          c.first += d == 0;
+          c.second += d != 0 && d >= lo && d <= hi;
+        }
+        return c;
+      },
+      [](Counts a, const Counts& b) {
+        return Counts{a.first + b.first, a.second + b.second};
+      });
   const double n = static_cast<double>(depth.data.size());
   if (in_range >= min_valid_fraction * n && in_range > 0) return {};
   if (zeros == depth.data.size()) return "no depth at all (every pixel is 0)";

@@ -6,7 +6,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 #if defined(__x86_64__)
-#include <xmmintrin.h>
+#include <immintrin.h>
 #endif
 
 #include <algorithm>
@@ -154,10 +154,13 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
   }
   const int W = K.width, H = K.height;
   if (!options_.incidence_weighting) {
-    for (std::size_t i = 0; i < n; ++i) {
-      pixel_weight_[i] = depth.data[i] > 0 ? kWeightUnit : 0;
-      pixel_cos_[i] = 1.0f;
-    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                          pixel_weight_[i] = depth.data[i] > 0 ? kWeightUnit : 0;
+                          pixel_cos_[i] = 1.0f;
+                        }
+                      });
     return;
   }
   const int r = std::max(1, options_.normal_radius_px);
@@ -241,6 +244,60 @@ void TsdfVolume::computePixelWeights(const DepthMap& depth, const PinholeF& K) {
   });
 }
 
+namespace {
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define HEADSCAN_INTEGRATE_AVX2 1
+bool haveAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+// The pixels (v W + u, or -1 where the voxel is behind the camera or
+// projects outside the image) of the 8 voxels row + i dx, i = 0..7, with
+// the scalar loop's operations lane by lane: no FMA (each product rounded,
+// as in the scalar code), cvtps rounds to nearest even as lrintf does. Where
+// a lane's coordinate is out of int's range or NaN, the scalar loop's
+// lrintf-then-int would wrap differently from cvtps: false, and that row is
+// left to the scalar loop (it does not happen for voxels in front of a
+// camera that is outside the voxel's plane).
+__attribute__((target("avx2"))) bool projectBrickRowAvx2(const Eigen::Vector3f& row,
+                                                         const Eigen::Vector3f& dx,
+                                                         const PinholeF& K, int* pixels) {
+  const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 x =
+      _mm256_add_ps(_mm256_set1_ps(row.x()), _mm256_mul_ps(_mm256_set1_ps(dx.x()), lane));
+  const __m256 y =
+      _mm256_add_ps(_mm256_set1_ps(row.y()), _mm256_mul_ps(_mm256_set1_ps(dx.y()), lane));
+  const __m256 z =
+      _mm256_add_ps(_mm256_set1_ps(row.z()), _mm256_mul_ps(_mm256_set1_ps(dx.z()), lane));
+  // The scalar loop skips z <= 0: "not less or equal" keeps what it keeps.
+  const __m256 front = _mm256_cmp_ps(z, _mm256_setzero_ps(), _CMP_NLE_UQ);
+  const __m256 inv_z = _mm256_div_ps(_mm256_set1_ps(1.0f), z);
+  const __m256 uf = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(K.fx), x), inv_z),
+                                  _mm256_set1_ps(K.cx));
+  const __m256 vf = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(K.fy), y), inv_z),
+                                  _mm256_set1_ps(K.cy));
+  const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  const __m256 lim = _mm256_set1_ps(2147483648.0f);
+  const __m256 big = _mm256_or_ps(_mm256_cmp_ps(_mm256_and_ps(uf, abs_mask), lim, _CMP_NLT_UQ),
+                                  _mm256_cmp_ps(_mm256_and_ps(vf, abs_mask), lim, _CMP_NLT_UQ));
+  if (_mm256_movemask_ps(_mm256_and_ps(front, big)) != 0) return false;
+  const __m256i u = _mm256_cvtps_epi32(uf), v = _mm256_cvtps_epi32(vf);
+  const __m256i minus1 = _mm256_set1_epi32(-1);
+  const __m256i in_u = _mm256_and_si256(_mm256_cmpgt_epi32(u, minus1),
+                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(K.width), u));
+  const __m256i in_v = _mm256_and_si256(_mm256_cmpgt_epi32(v, minus1),
+                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(K.height), v));
+  const __m256i keep = _mm256_and_si256(_mm256_castps_si256(front), _mm256_and_si256(in_u, in_v));
+  const __m256i pix = _mm256_add_epi32(_mm256_mullo_epi32(v, _mm256_set1_epi32(K.width)), u);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(pixels), _mm256_blendv_epi8(minus1, pix, keep));
+  return true;
+}
+#endif
+
+}  // namespace
+
 void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose& T) {
   const bool track_near = options_.mesh_near_voxels > 0;
   // Once, when the option first asks for it: never per frame.
@@ -267,6 +324,9 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
   // Camera axes in world coordinates (rows of R^T): the world direction of
   // a camera-frame ray pc is R pc.
   const Eigen::Matrix3f Rw = T.linear().cast<float>();
+#ifdef HEADSCAN_INTEGRATE_AVX2
+  const bool simd = options_.vectorised && haveAvx2();
+#endif
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, frame_bricks_.size(), 4),
       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -283,14 +343,26 @@ void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose&
             for (int y = y0; y < y0 + kBrick; ++y, local += kBrick) {
               const Eigen::Vector3f row = base + dx * static_cast<float>(x0) +
                                           dy * static_cast<float>(y) + dz * static_cast<float>(z);
+              int pixels[kBrick];
+#ifdef HEADSCAN_INTEGRATE_AVX2
+              const bool projected = simd && projectBrickRowAvx2(row, dx, K, pixels);
+#else
+              const bool projected = false;
+#endif
               for (int i = 0; i < kBrick; ++i) {
                 const Eigen::Vector3f pc = row + dx * static_cast<float>(i);
-                if (pc.z() <= 0) continue;
-                const float inv_z = 1.0f / pc.z();
-                const int u = static_cast<int>(roundNearest(K.fx * pc.x() * inv_z + K.cx));
-                const int v = static_cast<int>(roundNearest(K.fy * pc.y() * inv_z + K.cy));
-                if (u < 0 || v < 0 || u >= W || v >= H) continue;
-                const std::size_t pix = static_cast<std::size_t>(v) * W + u;
+                std::size_t pix;
+                if (projected) {
+                  if (pixels[i] < 0) continue;
+                  pix = static_cast<std::size_t>(pixels[i]);
+                } else {
+                  if (pc.z() <= 0) continue;
+                  const float inv_z = 1.0f / pc.z();
+                  const int u = static_cast<int>(roundNearest(K.fx * pc.x() * inv_z + K.cx));
+                  const int v = static_cast<int>(roundNearest(K.fy * pc.y() * inv_z + K.cy));
+                  if (u < 0 || v < 0 || u >= W || v >= H) continue;
+                  pix = static_cast<std::size_t>(v) * W + u;
+                }
                 const float d = dep[pix];
                 if (!(d > 0) || pw[pix] == 0) continue;
                 float f;

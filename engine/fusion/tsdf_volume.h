@@ -79,6 +79,11 @@ struct TsdfOptions {
   /// Half-width (pixels) of the differences that give each pixel's normal:
   /// wider than 1 so the sensor's noise does not swamp the angle.
   int normal_radius_px = 2;
+  /// Speed only: the integration projects a brick's rows of 8 voxels into
+  /// the image with AVX2 where the processor has it, with the scalar loop's
+  /// arithmetic lane by lane (the same pixels, so the same volume, tested);
+  /// false: the scalar loop everywhere.
+  bool vectorised = true;
 };
 
 namespace detail {

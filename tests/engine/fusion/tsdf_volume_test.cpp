@@ -220,6 +220,44 @@ TEST(TsdfVolume, SampleIsTheTrilinearOfItsEightVoxelsAlsoAcrossBricks) {
   EXPECT_GT(across, 400) << "cells across brick borders must be among those compared";
 }
 
+TEST(TsdfVolume, VectorisedProjectionGivesTheSameVolumeAsTheScalarLoop) {
+  // A table of spheres seen from round it and from a camera inside the
+  // volume (voxels behind it and beside the image): every voxel, its weight,
+  // TSDF and near-sample record must be the same bits either way.
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  const Eigen::Vector3d c(0, 0, 0.05);
+  TsdfOptions scalar;
+  scalar.vectorised = false;
+  TsdfVolume fast(smallVolume(c, 128, 0.004)), plain(smallVolume(c, 128, 0.004), scalar);
+  std::vector<Pose> views;
+  for (int i = 0; i < 5; ++i) {
+    const double a = i * 2 * M_PI / 5 + 0.3;
+    views.push_back(lookAt(c + Eigen::Vector3d(0.5 * std::cos(a), 0.5 * std::sin(a), 0.35), c));
+  }
+  views.push_back(lookAt(c + Eigen::Vector3d(0.2, -0.2, 0.2), c));  // inside the volume
+  for (const Pose& T : views) {
+    integrateView(fast, scene, K, T);
+    integrateView(plain, scene, K, T);
+  }
+  const int n = fast.resolution();
+  long observed = 0, near = 0, differing = 0;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const Voxel& a = fast.voxel(x, y, z);
+        const Voxel& b = plain.voxel(x, y, z);
+        differing += a.tsdf != b.tsdf || a.weight != b.weight ||
+                     fast.nearSamples(x, y, z) != plain.nearSamples(x, y, z) ||
+                     fast.nearViewDirection(x, y, z) != plain.nearViewDirection(x, y, z);
+        observed += b.weight > 0;
+        near += plain.nearSamples(x, y, z) > 0;
+      }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(observed, 100000);
+  EXPECT_GT(near, 10000);
+}
+
 TEST(TsdfVolume, WeightIsCappedAtWAlpha) {
   test::Scene scene;
   scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.6});
