@@ -29,6 +29,10 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 namespace {
 
+// A table top's points lie within this fraction of the RANSAC band of its
+// plane (RMS); a plane through a curved surface fills the band evenly.
+constexpr double kFlatSupportRmsFraction = 0.45;
+
 Cloud::Ptr toCloud(const std::vector<Vec3f>& points, std::size_t maxPoints) {
   auto cloud = Cloud::Ptr(new Cloud);
   const std::size_t step = std::max<std::size_t>(1, (points.size() + maxPoints - 1) / maxPoints);
@@ -50,6 +54,7 @@ struct Candidate {
   std::vector<Eigen::Vector3d> inliers;
   bool floor = false;
   std::vector<Eigen::Vector3d> support;  // the cluster under the subject
+  double support_rms = 0;                // of its distances to the plane
   Eigen::Vector3d axisPoint = Eigen::Vector3d::Zero();
 };
 
@@ -204,22 +209,9 @@ Selection selectTable(const std::vector<Vec3f>& points, const std::vector<Pose>&
     throw inputError("reconstruction",
                      "no near-horizontal plane below the cameras (try a larger max_plane_tilt_deg "
                      "or plane_distance_threshold_m)");
-  if (candidates.size() > 1) {
-    auto lowest =
-        std::max_element(candidates.begin(), candidates.end(),
-                         [](const auto& a, const auto& b) { return a.camHeight < b.camHeight; });
-    const double cosParallel = std::cos(params.parallel_tolerance_deg * M_PI / 180.0);
-    for (const auto& c : candidates)
-      if (c.camHeight < lowest->camHeight - params.floor_gap_m &&
-          c.normal.dot(lowest->normal) >= cosParallel)
-        lowest->floor = true;
-  }
-
   progress.report(0.6, "select table: support");
-  Candidate* best = nullptr;
   for (auto& c : candidates) {
     progress.checkCancelled();
-    if (c.floor) continue;
     c.axisPoint = subjectAxisPoint(c, poses, loop);
     // The plane's inliers include far things at the same height (a stripe of
     // a wall); the support is the cluster of inliers nearest the subject.
@@ -272,14 +264,40 @@ Selection selectTable(const std::vector<Vec3f>& points, const std::vector<Pose>&
       }
     }
     if (!near) continue;
-    for (int i : near->indices)
+    double se = 0;
+    for (int i : near->indices) {
       c.support.push_back(c.inliers[i]);
-    if (!best || c.support.size() > best->support.size()) best = &c;
+      se += std::pow(c.normal.dot(c.inliers[i]) + c.d, 2);
+    }
+    c.support_rms = std::sqrt(se / static_cast<double>(c.support.size()));
   }
+  // The lowest plane is the floor when a parallel plane well above it is a
+  // table: wide enough to stand on and flat. RANSAC also lays near-level
+  // planes through the shoulders or the crown, whose points spread evenly
+  // over the whole band (RMS about band / sqrt(3): 5.8 mm for 1 cm, against
+  // 1.2 mm for a reconstructed table top, measured); one of those 30 cm over
+  // the table made the table look like a floor.
+  const double flat_rms = kFlatSupportRmsFraction * params.plane_distance_threshold_m;
+  if (candidates.size() > 1) {
+    auto lowest =
+        std::max_element(candidates.begin(), candidates.end(),
+                         [](const auto& a, const auto& b) { return a.camHeight < b.camHeight; });
+    const double cosParallel = std::cos(params.parallel_tolerance_deg * M_PI / 180.0);
+    for (const auto& c : candidates)
+      if (!c.support.empty() && c.support_rms <= flat_rms &&
+          c.camHeight < lowest->camHeight - params.floor_gap_m &&
+          c.normal.dot(lowest->normal) >= cosParallel)
+        lowest->floor = true;
+  }
+  Candidate* best = nullptr;
+  for (auto& c : candidates)
+    if (!c.floor && !c.support.empty() && (!best || c.support.size() > best->support.size()))
+      best = &c;
   if (std::getenv("HEADSCAN_DEBUG_SELECTION"))
     for (const auto& c : candidates)
-      std::fprintf(stderr, "plane height=%.3f support=%zu%s%s\n", c.height, c.support.size(),
-                   c.floor ? " floor" : "", &c == best ? " best" : "");
+      std::fprintf(stderr, "plane height=%.3f support=%zu rms=%.4f%s%s\n", c.height,
+                   c.support.size(), c.support_rms, c.floor ? " floor" : "",
+                   &c == best ? " best" : "");
   // The top of a slab is what things stand on: a plane just above the best
   // one (within floor_gap_m, parallel to it, about as large) wins, since the
   // lower one can only be a slab's underside or a shelf below the support.
