@@ -153,6 +153,12 @@ class ReconstructVerb : public Verb {
     result["tracking_lost_frames"] = r.lost_frames;
     result["rejected_frames"] = r.rejected_frames;
     result["used_hardware_pose"] = r.used_hardware;
+    if (r.used_hardware) {
+      const fusion::HardwareCalibration& c = r.hardware_calibration;
+      result["hardware_tilt"] = {{"source", c.accel_offset_source},
+                                 {"camera_up_frames", c.camera_up_samples},
+                                 {"residual_deg", c.camera_up_residual_rad * 180 / M_PI}};
+    }
     result["mesh"] = out_;
     result["vertices"] = r.mesh.vertices.size();
     result["triangles"] = r.mesh.faces.size();
@@ -204,6 +210,14 @@ class ReconstructVerb : public Verb {
                    fixed(r.median_stage_ms.cpu_ms, 1) + " ms of processor time");
       console.text("estimated poses and tracking: " + (records / "estimated").string() +
                    (into_session ? "" : " (the session is not written to)"));
+      if (r.used_hardware) {
+        const fusion::HardwareCalibration& c = r.hardware_calibration;
+        console.text(c.camera_up_samples > 0
+                         ? "hardware tilt: from the level support seen in " +
+                               std::to_string(c.camera_up_samples) + " frames (residual " +
+                               fixed(c.camera_up_residual_rad * 180 / M_PI, 3) + " degree)"
+                         : "hardware tilt: flat-floor calibration (no level support seen)");
+      }
       console.text("tracking lost: " + std::to_string(r.lost_frames) +
                    " frames, rejected: " + std::to_string(r.rejected_frames));
       if (result.contains("ate_rmse_m"))

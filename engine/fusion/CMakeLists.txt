@@ -15,7 +15,7 @@ if(TARGET headscan::engine_session)
   list(APPEND fusion_deps headscan::engine_session)
   # engine/robot is configured after this folder: test for its folder, not its target.
   if(EXISTS ${PROJECT_SOURCE_DIR}/engine/robot/CMakeLists.txt)
-    list(APPEND fusion_sources hardware_pose.cpp hardware_pose_stream.cpp)
+    list(APPEND fusion_sources hardware_pose.cpp hardware_pose_stream.cpp support_plane.cpp)
     list(APPEND fusion_deps headscan::engine_robot)
     if(TARGET headscan::engine_meshing AND TARGET headscan::engine_compare)
       list(APPEND fusion_sources reconstruction.cpp)

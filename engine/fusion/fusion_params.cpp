@@ -50,6 +50,7 @@ nlohmann::json FusionParams::toJson() const {
                {"prior_sigma_scale", pose.prior_sigma_scale},
                {"absolute_prior_scale", pose.absolute_prior_scale},
                {"absolute_prior_tilt", pose.absolute_prior_tilt},
+               {"camera_up_frames", pose.camera_up_frames},
                {"icp_weight", pose.icp_weight},
                {"hardware_weight", pose.hardware_weight},
                {"mode", toString(pose.mode)}};
@@ -137,6 +138,7 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(q, "prior_sigma_scale", p.pose.prior_sigma_scale, source, "pose");
     readField(q, "absolute_prior_scale", p.pose.absolute_prior_scale, source, "pose");
     readField(q, "absolute_prior_tilt", p.pose.absolute_prior_tilt, source, "pose");
+    readField(q, "camera_up_frames", p.pose.camera_up_frames, source, "pose");
     readField(q, "icp_weight", p.pose.icp_weight, source, "pose");
     readField(q, "hardware_weight", p.pose.hardware_weight, source, "pose");
     std::string mode = toString(p.pose.mode);
@@ -192,6 +194,8 @@ std::string FusionParams::validate() const {
     why << "pose.prior_sigma_scale " << pose.prior_sigma_scale << " must be finite and >= 0";
   else if (!(pose.absolute_prior_scale >= 0) || !std::isfinite(pose.absolute_prior_scale))
     why << "pose.absolute_prior_scale " << pose.absolute_prior_scale << " must be finite and >= 0";
+  else if (pose.camera_up_frames < 0 || pose.camera_up_frames > 10000)
+    why << "pose.camera_up_frames " << pose.camera_up_frames << " must be in [0, 10000]";
   else if (!(loss.min_inlier_ratio >= 0 && loss.min_inlier_ratio <= 1) ||
            !(loss.min_valid_fraction >= 0 && loss.min_valid_fraction <= 1))
     why << "loss ratios must be in [0, 1]";

@@ -113,6 +113,14 @@ struct PoseFusionParams {
   /// bias (the floor's curvature inside the loop), which the anchor would
   /// impose every frame; heading and position are anchored either way.
   bool absolute_prior_tilt = false;
+  /// Frames, spread evenly over the session, in which the level support
+  /// (table top or floor) measures the camera's up for the hardware pose's
+  /// accelerometer offset (support_plane.h; HardwarePoseOptions::camera_up);
+  /// 0 = the flat-floor calibration alone. The hardware's tilt is then the
+  /// camera's true one, also in the first pose, which tracking keeps: the
+  /// flat floor's 0.2-0.3 degree pitch lifted a head 3-5 mm (docs/fusion.md
+  /// "Camera tilt from the support").
+  int camera_up_frames = 40;
   /// The blend after ICP (the paper's 0.8 ICP / 0.2 hardware; a mode, not the
   /// default: blending the absolute hardware pose pulls the model off its surface).
   double icp_weight = 1.0;

@@ -239,6 +239,74 @@ std::optional<Eigen::Vector2d> circleCentre(const std::vector<Eigen::Vector2d>& 
   return c + mean;
 }
 
+// The accelerometer's 0 g offset from the camera's own up (see
+// HardwarePoseOptions::camera_up): at each sample's time (IMU clock =
+// depth clock - `clock_offset_s`) the mean accelerometer over the window
+// minus g up; their mean. Nothing with fewer usable samples than asked.
+struct CameraUpOffset {
+  Eigen::Vector3d bias;
+  int samples;
+  double residual_rad;  // RMS angle between (accel - bias) and up
+};
+std::optional<CameraUpOffset> cameraUpOffset(const std::vector<ImuSample>& imu,
+                                             const HardwarePoseOptions& o, double g,
+                                             double clock_offset_s) {
+  std::vector<Eigen::Vector3d> accel, up;
+  const double half = 0.5 * o.camera_up_window_s;
+  for (const CameraUpSample& c : o.camera_up) {
+    if (!c.up.allFinite() || c.up.norm() < 0.5) continue;
+    const double t = c.t - clock_offset_s;
+    std::size_t i = detail::firstAtOrAfter(
+        imu.size(), [&](std::size_t k) { return imu[k].t; }, t - half);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (; i < imu.size() && imu[i].t <= t + half; ++i, ++n)
+      sum += imu[i].accel;
+    // Half the window's samples at least (100 Hz: 25 of 50): not at a gap.
+    if (n < std::max(3, static_cast<int>(25 * o.camera_up_window_s))) continue;
+    accel.push_back(sum / n);
+    up.push_back(c.up.normalized());
+  }
+  if (accel.empty() || static_cast<int>(accel.size()) < o.min_camera_up_samples)
+    return std::nullopt;
+  // A frame whose plane was not the level support (a table's narrow band
+  // at grazing incidence, a plane mixed with what stands on it) is off by
+  // degrees: the mean of the residuals within 3 robust sigmas of their
+  // per-axis median (never narrower than 0.05 degree).
+  const std::size_t n = accel.size();
+  std::vector<Eigen::Vector3d> r(n);
+  for (std::size_t k = 0; k < n; ++k)
+    r[k] = accel[k] - g * up[k];
+  auto medianOf = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  Eigen::Vector3d centre;
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> v(n);
+    for (std::size_t k = 0; k < n; ++k)
+      v[k] = r[k][a];
+    centre[a] = medianOf(v);
+  }
+  std::vector<double> dev(n);
+  for (std::size_t k = 0; k < n; ++k)
+    dev[k] = (r[k] - centre).norm();
+  const double keep = std::max(3 * 1.4826 * medianOf(dev), g * 0.05 * M_PI / 180);
+  CameraUpOffset out{Eigen::Vector3d::Zero(), 0, 0};
+  for (std::size_t k = 0; k < n; ++k)
+    if (dev[k] <= keep) out.bias += r[k], ++out.samples;
+  if (out.samples < o.min_camera_up_samples) return std::nullopt;
+  out.bias /= out.samples;
+  double se = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (dev[k] > keep) continue;
+    const Eigen::Vector3d a = (accel[k] - out.bias).normalized();
+    se += std::pow(std::atan2(a.cross(up[k]).norm(), a.dot(up[k])), 2);
+  }
+  out.residual_rad = std::sqrt(se / out.samples);
+  return out;
+}
+
 }  // namespace
 
 void HardwarePoseEstimator::buildCausal(const SessionManifest& manifest,
@@ -333,6 +401,15 @@ void HardwarePoseEstimator::buildCalibrated(const SessionManifest& manifest,
       driven_s += w;
     }
     accel_bias = sum / (driven_s + T0);
+  }
+  // Better, where the camera measured up itself: the accelerometer at the
+  // same instants minus gravity along that up is the offset alone, whatever
+  // the floor leans the robot by (bowl, dome or waves), with no prior.
+  if (const auto from_camera = cameraUpOffset(imu, o, g, clock_offset_s_)) {
+    accel_bias = from_camera->bias;
+    calibration_.accel_offset_source = "camera up";
+    calibration_.camera_up_samples = from_camera->samples;
+    calibration_.camera_up_residual_rad = from_camera->residual_rad;
   }
 
   // Hard iron: the manifest's calibration, else the centre of the circle
@@ -528,8 +605,8 @@ std::optional<HardwareMotion> HardwarePoseEstimator::motionBetween(double t0_fra
   double scale_sigma = scale_sigma_, tilt = 0, yaw = 0;
   if (causal_sigma_) {
     scale_sigma = causal_sigma_->scale[causal_sigma_->sampleAt(std::max(t0, t1))];
-    std::tie(tilt, yaw) = detail::causalMotionTerms(*causal_sigma_, *model_, std::min(t0, t1),
-                                                    std::max(t0, t1), d);
+    std::tie(tilt, yaw) =
+        detail::causalMotionTerms(*causal_sigma_, *model_, std::min(t0, t1), std::max(t0, t1), d);
   }
   m.sigma = detail::motionSigma(*model_, std::fabs(t1_frame - t0_frame), d, planar_, scale_sigma,
                                 *p0, rig_.T_base_camera.linear(), tilt, yaw);

@@ -104,6 +104,13 @@ std::string toString(HardwarePoseMode mode);
 /// "legacy", "causal", "offline". @throws InputError naming the value.
 HardwarePoseMode hardwarePoseModeFromString(const std::string& name);
 
+/// The up direction (unit, camera frame) the camera measured at a frame
+/// time (depth clock, seconds).
+struct CameraUpSample {
+  double t = 0;
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+};
+
 struct HardwarePoseOptions {
   bool use_imu = true;       // orientation from the IMU filter (else odometry heading + mount)
   bool use_odometry = true;  // without odometry there is no hardware pose
@@ -121,6 +128,19 @@ struct HardwarePoseOptions {
   /// error turns with the heading (a tilt error leaks the vertical field),
   /// the wheels' is a slow random walk: each fills the other's gap.
   double heading_odometry_tau_s = 100.0;
+  /// The up direction in the camera frame as the camera itself measured it
+  /// at some frame times (the level support's normal, measureCameraUp in
+  /// support_plane.h). With at least `min_camera_up_samples` of them the
+  /// offline accelerometer offset is the mean, over those times, of the
+  /// accelerometer (averaged over `camera_up_window_s` round each) minus
+  /// g times the measured up, instead of the residual against the mount's
+  /// flat-floor up: a floor shaped like a bowl or a dome inside the circle
+  /// leans the robot by the same angle all round the loop, which the
+  /// flat-floor calibration takes for an offset (0.3 degree of camera pitch
+  /// on the simulator's floor). Offline mode only.
+  std::vector<CameraUpSample> camera_up;
+  int min_camera_up_samples = 8;
+  double camera_up_window_s = 0.5;
 };
 
 /// What the estimator calibrated from the session (all in the sensor or
@@ -133,6 +153,13 @@ struct HardwareCalibration {
   Eigen::Vector3d hard_iron_ut = Eigen::Vector3d::Zero();
   std::string hard_iron_source;  // "manifest", "loop" (circle fit) or "none"
   double turns = 0;              // loops the session covers (odometry heading / 2 pi)
+  /// What the accelerometer offset was calibrated against: "flat floor"
+  /// (the mount's up) or "camera up" (HardwarePoseOptions::camera_up).
+  std::string accel_offset_source = "flat floor";
+  int camera_up_samples = 0;  // the camera-up samples the offset used
+  /// RMS over those samples of the angle between the offset-corrected
+  /// accelerometer and the camera's up, radians (noise of both).
+  double camera_up_residual_rad = 0;
 };
 
 /// Hardware motion between two frame times: `delta` = T_wc(t0)^-1 T_wc(t1)

@@ -9,6 +9,7 @@
 #include "engine/compare/sampling.h"
 #include "engine/core/error.h"
 #include "engine/fusion/hardware_pose.h"
+#include "engine/fusion/support_plane.h"
 
 namespace headscan::fusion {
 namespace {
@@ -80,6 +81,12 @@ std::optional<double> supportHeightBelow(const Session& session, const Pose& fir
     return true;
   });
   return height;
+}
+
+// Up in the camera frame on a flat floor: the mount's (R_mount^T z).
+Eigen::Vector3d mountUp(const SessionManifest& m) {
+  return RobotRig::fromJson(m.robot, "manifest.json robot").T_base_camera.linear().transpose() *
+         Eigen::Vector3d::UnitZ();
 }
 
 }  // namespace
@@ -178,8 +185,13 @@ ReconstructionResult reconstructSession(
   HardwarePoseOptions hw_opts;
   hw_opts.use_odometry = params.pose.use_hardware;
   hw_opts.use_imu = params.pose.use_hardware;
+  if (hw_opts.use_imu && params.pose.camera_up_frames > 0 && !session.imu().empty() &&
+      !session.odometry().empty() && m.robot.is_object())
+    hw_opts.camera_up = measureCameraUp(session, mountUp(m), params.pose.camera_up_frames, {},
+                                        progress.sub(0.0, 0.0));
   const HardwarePoseEstimator hardware(m, session.imu(), session.odometry(), hw_opts);
   out.used_hardware = hardware.available();
+  out.hardware_calibration = hardware.calibration();
 
   // First pose: the hardware's, else ground truth's first (so trajectories
   // compare in the same frame), else identity.

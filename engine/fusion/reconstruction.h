@@ -12,6 +12,7 @@
 #include "engine/core/mesh.h"
 #include "engine/core/progress.h"
 #include "engine/fusion/fusion_params.h"
+#include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/kinect_fusion.h"
 #include "engine/session/session.h"
 
@@ -39,6 +40,9 @@ struct ReconstructionResult {
   std::vector<TrackingRecord> tracking;
   std::vector<StageTimings> timings;  // frames that were processed (not rejected)
   bool used_hardware = false;
+  /// What the hardware pose calibrated (the accelerometer offset's source:
+  /// the camera's own up from the support plane, or the flat floor).
+  HardwareCalibration hardware_calibration;
   int lost_frames = 0;
   int rejected_frames = 0;
   double median_ms_per_frame = 0;

@@ -10,7 +10,7 @@ if(TARGET headscan::engine_meshing)
   list(APPEND fusion_test_sources tsdf_mesh_test.cpp surface_accuracy_test.cpp)
 endif()
 if(TARGET headscan::engine_session AND EXISTS ${PROJECT_SOURCE_DIR}/engine/robot/CMakeLists.txt)
-  list(APPEND fusion_test_sources hardware_pose_test.cpp)
+  list(APPEND fusion_test_sources hardware_pose_test.cpp support_plane_test.cpp)
 endif()
 headscan_test(test_engine_fusion
   SOURCES ${fusion_test_sources}

@@ -5,6 +5,8 @@
 // of the motion sigmas that ICP's prior uses.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "devices/sim/imu_sim.h"
 #include "devices/sim/robot_sim.h"
 #include "engine/fusion/hardware_pose.h"
@@ -98,6 +100,51 @@ TEST(HardwarePoseSim, MotionSigmasMatchTheErrors) {
   EXPECT_LT(zt, 2.0);
   EXPECT_GT(zr, 0.3);
   EXPECT_LT(zr, 2.0);
+}
+
+// Mean over the frames of the angle between the estimate's and the truth's
+// up in the camera frame: the constant tilt error, degrees.
+double meanTiltErrorDeg(const SimRun& run, const HardwarePoseEstimator& hw) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (double t : run.frames) {
+    const Eigen::Vector3d est = hw.poseAt(t)->linear().transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d truth = run.truth(t).linear().transpose() * Eigen::Vector3d::UnitZ();
+    sum += est.cross(truth);
+  }
+  return std::asin(std::min(1.0, sum.norm() / run.frames.size())) * 180 / M_PI;
+}
+
+TEST(HardwarePoseSim, CameraUpSamplesRemoveTheFloorsLean) {
+  // The simulator's floor leans the robot the same way all round the loop,
+  // which the flat-floor calibration takes for an accelerometer offset. Up
+  // as the camera sees it (here the truth's, 40 frames, 0.05 degree of
+  // noise per frame and two frames 3 degrees off, as a plane fit that
+  // caught the wrong surface gives) removes it.
+  const SimRun run(1);
+  const HardwarePoseEstimator flat(run.manifest, run.imu.samples, run.trajectory.odometry());
+  HardwarePoseOptions o;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.05 * M_PI / 180);
+  for (int k = 0; k < 40; ++k) {
+    const double t = run.frames[static_cast<std::size_t>(k * 299 / 39)];
+    Eigen::Vector3d up = run.truth(t).linear().transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d axis = up.unitOrthogonal();
+    const double off = (k == 7 || k == 23) ? 3 * M_PI / 180 : noise(rng);
+    up = Eigen::AngleAxisd(off, axis) * up;
+    o.camera_up.push_back({t, up});
+  }
+  const HardwarePoseEstimator seen(run.manifest, run.imu.samples, run.trajectory.odometry(), o);
+  EXPECT_EQ(flat.calibration().accel_offset_source, "flat floor");
+  EXPECT_EQ(seen.calibration().accel_offset_source, "camera up");
+  EXPECT_GE(seen.calibration().camera_up_samples, 36);  // the two wrong ones left out
+  EXPECT_LE(seen.calibration().camera_up_samples, 38);
+  const double before = meanTiltErrorDeg(run, flat), after = meanTiltErrorDeg(run, seen);
+  EXPECT_GT(before, 0.15);  // measured 0.3 on the simulator's floor
+  EXPECT_LT(after, 0.05);
+  // Too few samples: the flat-floor calibration stays.
+  o.camera_up.resize(5);
+  const HardwarePoseEstimator few(run.manifest, run.imu.samples, run.trajectory.odometry(), o);
+  EXPECT_EQ(few.calibration().accel_offset_source, "flat floor");
 }
 
 }  // namespace
