@@ -1,9 +1,10 @@
 // The live scan wizard on the simulated Kinect v2: a short loop fused frame
 // by frame gives a mesh layer near the subject, with hardware poses from
 // the board's IMU and odometry through the causal estimator (never the
-// simulator's truth) and a trajectory that tracks; one progress figure,
-// one Cancel, buttons that fit their text; Stop ends early and still gives
-// a mesh; cancelling keeps nothing.
+// simulator's truth) and a trajectory that tracks, given to the fusion with
+// their sigmas (the motion prior and the absolute anchor, as reconstruct);
+// one progress figure, one Cancel, buttons that fit their text; Stop ends
+// early and still gives a mesh; cancelling keeps nothing.
 
 #include <QAbstractButton>
 #include <QDoubleSpinBox>
@@ -16,6 +17,7 @@
 #include <cmath>
 
 #include "engine/fusion/hardware_pose.h"
+#include "engine/fusion/kinect_fusion.h"
 
 #include "tests/widgets/gui_test.h"
 #include "widgets/document.h"
@@ -63,8 +65,14 @@ class LiveScanWizardTest : public QObject {
     const auto& odo = simulation.trajectory().odometry();
     fusion::HardwarePoseOptions causal;
     causal.mode = fusion::HardwarePoseMode::Causal;
-    int with_hardware = 0, apart_from_truth = 0;
+    int with_hardware = 0, apart_from_truth = 0, with_motion = 0;
     double sq = 0, stream_ms_max = 0, stream_ms_sum = 0;
+    std::optional<double> previous_t;
+    const auto same = [](const std::optional<fusion::PoseSigma>& a,
+                         const std::optional<fusion::PoseSigma>& b) {
+      return a.has_value() == b.has_value() &&
+             (!a || (a->rotation_rad == b->rotation_rad && a->translation_m == b->translation_m));
+    };
     for (const ScanFrameLog& f : log) {
       QVERIFY(f.truth.has_value());
       // What the board had sent by the frame's time, and nothing after it.
@@ -82,6 +90,15 @@ class LiveScanWizardTest : public QObject {
         ++with_hardware;
         // The running estimator (HardwarePoseStream) is the batch, to the last bit.
         QVERIFY2(f.hardware->matrix() == expect->matrix(), qPrintable(QString::number(f.index)));
+        // And so are the sigmas the fusion got: the absolute one (the
+        // anchor) and the motion's since the previous frame (the prior).
+        QVERIFY2(same(f.hardware_sigma, so_far.sigmaAt(f.t)), qPrintable(QString::number(f.index)));
+        std::optional<fusion::PoseSigma> motion;
+        if (previous_t)
+          if (auto m = so_far.motionBetween(*previous_t, f.t)) motion = m->sigma;
+        QVERIFY2(same(f.motion_sigma, motion), qPrintable(QString::number(f.index)));
+        with_motion += f.motion_sigma.has_value();
+        previous_t = f.t;
         // Truth is millimetres away: the estimate's own error.
         if (translationDistanceBetween(*f.hardware, *f.truth) > 1e-4) ++apart_from_truth;
       }
@@ -90,6 +107,7 @@ class LiveScanWizardTest : public QObject {
       stream_ms_sum += f.hardware_ms;
     }
     QVERIFY(with_hardware >= int(log.size()) - 1);  // all but the first frame, before any sample
+    QVERIFY(with_motion >= with_hardware - 1);
     QVERIFY2(apart_from_truth >= with_hardware * 9 / 10,
              qPrintable(QString::number(apart_from_truth)));
     const double ate = std::sqrt(sq / double(log.size()));
@@ -106,6 +124,44 @@ class LiveScanWizardTest : public QObject {
         "loop's %zu IMU + %zu odometry samples takes %.2f ms",
         int(log.size()), ate * 1000, stream_ms_sum / double(log.size()), stream_ms_max, imu.size(),
         odo.size(), batch_ms);
+  }
+
+  /// The live fusion used the anchor: the same frames fused again here with
+  /// each frame's logged hardware pose and both sigmas give the logged
+  /// poses, and without the absolute sigma (the motion prior alone, as the
+  /// live scan tracked before) they do not.
+  void checkAnchorUsed(const LiveScanSettings& settings, const std::vector<ScanFrameLog>& log) {
+    const sim::SimulationOptions options = simulationOptions(settings);
+    sim::SubjectChoice subject = sim::loadSubject(options);
+    const sim::ScanSimulation simulation(options, std::move(subject.mesh), subject.head_height_m,
+                                         subject.source);
+    const fusion::FusionParams params = liveFusionParams(settings, simulation.scene().look_target);
+    QVERIFY(params.pose.prior_in_icp);
+    QCOMPARE(params.pose.absolute_prior_scale, kLiveAnchorScale);
+    const fusion::RobotRig rig = fusion::RobotRig::fromJson(simulation.manifest().robot, "test");
+    double anchored_diff = 0, unanchored_diff = 0;
+    for (bool anchored : {true, false}) {
+      sim::SimulatedKinect camera(simulation);
+      fusion::KinectFusion kf(params, camera.intrinsics());
+      kf.setInitialPose(fusion::cameraPoseOfBase(rig, rig.startPose()));
+      std::size_t k = 0;
+      while (auto frame = camera.next()) {
+        QVERIFY(k < log.size());
+        const ScanFrameLog& f = log[k++];
+        QCOMPARE(f.index, frame->index);
+        const fusion::FrameResult r =
+            kf.processFrame(frame->depth, f.hardware, f.index, f.motion_sigma,
+                            anchored ? f.hardware_sigma : std::nullopt);
+        double& diff = anchored ? anchored_diff : unanchored_diff;
+        diff = std::max(diff, translationDistanceBetween(r.pose, f.fused));
+      }
+      QCOMPARE(k, log.size());
+    }
+    // The same loop again (threads may sum in another order: micrometres).
+    QVERIFY2(anchored_diff < 2e-5, qPrintable(QString::number(anchored_diff)));
+    QVERIFY2(unanchored_diff > 1e-4, qPrintable(QString::number(unanchored_diff)));
+    qInfo("live scan: replayed with the anchor %.4f mm from the live poses (max), without %.2f mm",
+          anchored_diff * 1000, unanchored_diff * 1000);
   }
 
  private slots:
@@ -142,6 +198,7 @@ class LiveScanWizardTest : public QObject {
     QVERIFY(run->stopButton()->width() >= run->stopButton()->sizeHint().width());
     QCOMPARE(run->coverageBar()->value(), 100);
     checkHardwarePoses(w->settings(), run->frameLog());
+    checkAnchorUsed(w->settings(), run->frameLog());
     QVERIFY(w->mesh && w->mesh->faces.size() > 1000);
     // The bust stands on the scene's support: the mesh's extent is a head's, not a room's.
     const Vec3d size = w->mesh->bounds().size();

@@ -227,16 +227,8 @@ bool LiveScanRunPage::start() {
         hardware_options.mode = fusion::HardwarePoseMode::Causal;
         fusion::HardwarePoseStream hardware(manifest, hardware_options);
         std::size_t imu_in = 0, odometry_in = 0;
-        fusion::FusionParams params;
-        params.volume.resolution = settings.resolution;
-        params.volume.voxel_size_m = settings.voxel_mm / 1000.0;
-        params.volume.origin_m =
-            fusion::volumeOriginForCentre(params.volume, simulation.scene().look_target);
-        params.pose.icp_weight = settings.icp_weight;
-        params.pose.hardware_weight = 1.0 - settings.icp_weight;
-        // As `reconstruct --pose-weights`: a blend is the paper's loop, whose
-        // ICP runs without the hardware prior.
-        if (settings.icp_weight < 1.0) params.pose.prior_in_icp = false;
+        const fusion::FusionParams params =
+            liveFusionParams(settings, simulation.scene().look_target);
         fusion::KinectFusion kf(params, camera.intrinsics());
         // Before the first samples the rig's start pose, as the estimator's world has it.
         const fusion::RobotRig rig = fusion::RobotRig::fromJson(manifest.robot, "simulated robot");
@@ -249,6 +241,7 @@ bool LiveScanRunPage::start() {
         clock.start();
         const int total = simulation.frameCount();
         int done = 0;
+        std::optional<double> previous_t;  // the last frame given a hardware pose
         while (auto frame = camera.next()) {
           progress.checkCancelled();
           if (stopFlag->load()) break;
@@ -262,9 +255,16 @@ bool LiveScanRunPage::start() {
           for (; odometry_in < board_odometry.size() && board_odometry[odometry_in].t <= frame->t;
                ++odometry_in)
             hardware.addOdometry(board_odometry[odometry_in]);
-          const std::optional<Pose> hardware_pose = hardware.poseAt(frame->t);
+          // The pose with its absolute sigma (the anchor) and the motion's
+          // sigma since the last frame that had one (the prior), as
+          // `reconstruct` gives them from the offline estimator.
+          const fusion::HardwarePoseStream::FrameHardware hw =
+              hardware.frameAt(frame->t, previous_t);
           const double hardware_ms = hardware_clock.nsecsElapsed() * 1e-6;
-          const fusion::FrameResult r = kf.processFrame(frame->depth, hardware_pose, frame->index);
+          const fusion::FrameResult r =
+              kf.processFrame(frame->depth, hw.pose, frame->index, hw.motion_sigma, hw.sigma);
+          if (hw.pose) previous_t = frame->t;
+          const std::optional<Pose>& hardware_pose = hw.pose;
           ++done;
           ScanFrameLog entry;
           entry.index = frame->index;
@@ -273,6 +273,8 @@ bool LiveScanRunPage::start() {
           entry.odometry_samples = odometry_in;
           entry.hardware_ms = hardware_ms;
           entry.hardware = hardware_pose;
+          entry.hardware_sigma = hw.sigma;
+          entry.motion_sigma = hw.motion_sigma;
           entry.fused = r.pose;
           entry.truth = truth;
           entry.state = static_cast<int>(r.record.state);

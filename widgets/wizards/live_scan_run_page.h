@@ -8,7 +8,10 @@
 // The hardware pose of each frame is what a live robot gives: the IMU and
 // odometry samples the board has sent up to the frame's time (the
 // simulator's robot and IMU, as `headscan simulate` records them) through
-// the engine's causal HardwarePoseEstimator (engine/fusion/hardware_pose.h).
+// the engine's causal hardware pose (fusion::HardwarePoseStream, fed each
+// sample once), given to KinectFusion with its sigmas as `reconstruct`
+// gives the offline one: the motion's as ICP's prior, the absolute one as
+// the anchor (liveFusionParams, kLiveAnchorScale).
 // The simulator's ground truth never reaches the fusion: it is taken off
 // each frame and only measures the "simulator truth" figure shown apart.
 
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "engine/core/camera.h"
+#include "engine/fusion/pose_blend.h"
 
 class QLabel;
 class QProgressBar;
@@ -47,10 +51,12 @@ struct ScanFrameLog {
   double t = 0;                 // the frame's time (session clock)
   std::size_t imu_samples = 0;  // IMU samples received by then (a prefix of the board's)
   std::size_t odometry_samples = 0;
-  double hardware_ms = 0;         // feeding the new samples and asking the pose (processor-bound)
-  std::optional<Pose> hardware;   // the hardware pose fed to KinectFusion (none: not yet)
-  Pose fused = Pose::Identity();  // the pose KinectFusion used
-  std::optional<Pose> truth;      // the simulator's, kept apart (never fed to the fusion)
+  double hardware_ms = 0;        // feeding the new samples and asking the pose (processor-bound)
+  std::optional<Pose> hardware;  // the hardware pose fed to KinectFusion (none: not yet)
+  std::optional<fusion::PoseSigma> hardware_sigma;  // its absolute 1-sigma (the anchor's)
+  std::optional<fusion::PoseSigma> motion_sigma;    // the motion's since the previous pose
+  Pose fused = Pose::Identity();                    // the pose KinectFusion used
+  std::optional<Pose> truth;  // the simulator's, kept apart (never fed to the fusion)
   int state = 0;
 };
 

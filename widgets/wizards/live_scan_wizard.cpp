@@ -2,6 +2,7 @@
 
 #include <QLocale>
 
+#include "engine/fusion/kinect_fusion.h"
 #include "widgets/task_runner.h"
 #include "widgets/translations.h"
 
@@ -19,6 +20,21 @@ sim::SimulationOptions simulationOptions(const LiveScanSettings& settings) {
   options.frames = settings.frames;
   options.seed = settings.seed;
   return options;
+}
+
+fusion::FusionParams liveFusionParams(const LiveScanSettings& settings,
+                                      const Eigen::Vector3d& look_target) {
+  fusion::FusionParams params;
+  params.volume.resolution = settings.resolution;
+  params.volume.voxel_size_m = settings.voxel_mm / 1000.0;
+  params.volume.origin_m = fusion::volumeOriginForCentre(params.volume, look_target);
+  params.pose.icp_weight = settings.icp_weight;
+  params.pose.hardware_weight = 1.0 - settings.icp_weight;
+  // As `reconstruct --pose-weights`: a blend is the paper's loop, whose
+  // ICP runs without the hardware prior (and so without the anchor).
+  if (settings.icp_weight < 1.0) params.pose.prior_in_icp = false;
+  params.pose.absolute_prior_scale = kLiveAnchorScale;
+  return params;
 }
 
 LiveScanWizard::LiveScanWizard(const StudioContext& context, QWidget* parent)

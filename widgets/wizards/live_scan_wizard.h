@@ -13,6 +13,7 @@
 
 #include "devices/sim/simulator.h"
 #include "engine/core/mesh.h"
+#include "engine/fusion/fusion_params.h"
 #include "widgets/studio_context.h"
 
 namespace headscan::studio {
@@ -25,13 +26,26 @@ struct LiveScanSettings {
   int frames = 120;      // frames of the loop kept
   int resolution = 256;  // TSDF voxels per side
   double voxel_mm = 2.0;
-  double icp_weight = 0.8;  // the paper's 0.8 ICP / 0.2 hardware
+  /// 1: the hardware pose inside ICP (its motion as a prior, its absolute
+  /// pose as the anchor), as `reconstruct` by default; below 1: the paper's
+  /// blend of the ICP and hardware poses (0.8 / 0.2), ICP without the hardware.
+  double icp_weight = 1.0;
   std::uint64_t seed = 1;
 };
 
 /// The simulator's options for the settings (scene, frames, seed): the
 /// run page's scan and the tests' rebuilt copy of it are the same run.
 sim::SimulationOptions simulationOptions(const LiveScanSettings& settings);
+
+/// The anchor's scale for the live scan (PoseFusionParams::absolute_prior_scale
+/// with the causal hardware pose's sigmas; docs/fusion.md "The live scan's
+/// anchor" gives the figures it was chosen from).
+inline constexpr double kLiveAnchorScale = 0.3;
+
+/// The fusion parameters of a live scan with these settings, its volume
+/// centred on `look_target` (world, metres): the run page's and the tests'.
+fusion::FusionParams liveFusionParams(const LiveScanSettings& settings,
+                                      const Eigen::Vector3d& look_target);
 
 class LiveScanWizard : public QWizard {
   Q_OBJECT
