@@ -3,7 +3,7 @@
 // target of issue #5 with met / NOT met, printed in one run.
 //
 //   bench_fusion [--quick] [--work DIR | --session DIR ...] [--frames N]
-//                [--rows default,paper,icp,hardware,gt] [--head-rows LIST]
+//                [--rows default,flat,paper,icp,hardware,gt] [--head-rows LIST]
 //                [--peers all|opencv|open3d|none] [--opencv-frames N]
 //                [--open3d-frames N] [--tum DIR|none] [--trajectory-csv DIR]
 //                [--params JSON]
@@ -16,15 +16,16 @@
 // the head); the same head without hair (ICP only: the control); each real
 // head of ../shared/data/heads scaled to 0.23 m. Rows (--rows) on the bust
 // and the hair session: our default, the paper's 0.8/0.2 absolute blend,
-// ICP only (no hardware pose at all), hardware only, the ground-truth poses
-// (the floor set by the volume, the noise and the meshing); --head-rows on
-// the real heads (default: default,gt). On the bust also OpenCV's
-// KinectFusion parts assembled into the same loop (cv::kinfu::makeVolume
-// TSDF integrate + raycast, cv::rgbd::FastICPOdometry frame to model,
-// OpenCL off) and Open3D 0.16 (ScalableTSDFVolume + point-to-plane ICP, a
-// Python script), on their first frames (--opencv-frames, --open3d-frames).
-// Then the TUM fr3/teddy ATE. Rows go to stderr as they are measured; the
-// tables to stdout.
+// ICP only (no hardware pose at all), hardware only, our default with the
+// flat-floor tilt calibration (no camera up from the support: session 4's
+// default), the ground-truth poses (the floor set by the volume, the noise
+// and the meshing); --head-rows on the real heads (default:
+// default,flat,gt). On the bust also OpenCV's KinectFusion parts assembled
+// into the same loop (cv::kinfu::makeVolume TSDF integrate + raycast,
+// cv::rgbd::FastICPOdometry frame to model, OpenCL off) and Open3D 0.16
+// (ScalableTSDFVolume + point-to-plane ICP, a Python script), on their
+// first frames (--opencv-frames, --open3d-frames). Then the TUM fr3/teddy
+// ATE. Rows go to stderr as they are measured; the tables to stdout.
 // --params: FusionParams fields (the session JSON's form) over the defaults
 // for every row, e.g. '{"icp": {"finest_stride": 1}}', to try a variant.
 // ATE is the RMSE after the rigid alignment of the TUM tools (the world of
@@ -307,6 +308,10 @@ bool configure(const std::string& key, fusion::ReconstructionOptions& o) {
     o.ground_truth_poses = true;
     return true;
   }
+  if (key == "flat") {  // session 4's tilt: no camera up from the support
+    o.params.pose.camera_up_frames = 0;
+    return true;
+  }
   return false;
 }
 
@@ -316,6 +321,7 @@ std::string modeName(const std::string& key) {
   if (key == "icp") return "headscan, ICP only";
   if (key == "hardware") return "headscan, hardware only";
   if (key == "gt") return "headscan, ground-truth poses (floor)";
+  if (key == "flat") return "headscan, default with the flat-floor tilt";
   return key;
 }
 
@@ -465,8 +471,8 @@ std::string target(double value, double limit, int digits = 2) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> session_dirs;
-  std::string peers = "all", rows_arg = "default,paper,icp,hardware,gt", tum;
-  std::string head_rows_arg = "default,gt";
+  std::string peers = "all", rows_arg = "default,flat,paper,icp,hardware,gt", tum;
+  std::string head_rows_arg = "default,flat,gt";
   std::string work_dir, csv_dir, params_json;
   int frames = 300;
   bool quick = false;
@@ -478,14 +484,14 @@ int main(int argc, char** argv) {
   bool frames_given = false, rows_given = false, peers_given = false, opencv_given = false;
   const char* usage =
       "usage: bench_fusion [--quick] [--work DIR | --session DIR ...] [--frames N]\n"
-      "                    [--rows default,paper,icp,hardware,gt] [--head-rows LIST]\n"
+      "                    [--rows default,flat,paper,icp,hardware,gt] [--head-rows LIST]\n"
       "                    [--peers all|opencv|open3d|none] [--opencv-frames N]\n"
       "                    [--open3d-frames N] [--tum DIR|none] [--trajectory-csv DIR]\n"
       "                    [--params JSON]\n"
       "Without --session: simulates (once, cached in --work DIR) the bust, its head alone\n"
       "with dark hair (the drift session: --head-only --hair) and without (ICP only, the\n"
       "control) and the five real heads, 300 frames, seed 1; runs --rows on the bust and\n"
-      "the drift session, --head-rows (default: default,gt) on the heads, the peers on\n"
+      "the drift session, --head-rows (default: default,flat,gt) on the heads, the peers on\n"
       "the bust, TUM fr3/teddy; prints the speed, accuracy and ablation tables and each\n"
       "target with met / NOT met. --quick: bust, drift session and control, 60 frames,\n"
       "rows default,icp,hardware, the OpenCV peer on 30 frames, 60 TUM frames.\n";
@@ -721,7 +727,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < cols.size(); ++i)
         std::printf("---|");
       std::printf("\n");
-      for (const char* m : {"icp", "hardware", "paper", "default", "gt"}) {
+      for (const char* m : {"icp", "hardware", "paper", "flat", "default", "gt"}) {
         bool any = false;
         std::string line = std::string("| ") + modeName(m) + " |";
         for (const auto& c : cols) {
