@@ -10,6 +10,7 @@
 
 #include "devices/sim/imu_sim.h"
 #include "devices/sim/robot_sim.h"
+#include "devices/sim/simulator.h"
 #include "engine/core/error.h"
 #include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/hardware_pose_stream.h"
@@ -223,6 +224,63 @@ TEST(HardwarePoseStream, CausalSigmasFollowWhatTheRunningCalibrationsKnow) {
   const auto early = whole.sigmaAt(3.0 + s.manifest.clock_offset_s);
   ASSERT_TRUE(early);
   EXPECT_NEAR(early->rotation_rad.x(), sig[0].rotation_rad.x(), 1e-12);
+}
+
+TEST(HardwarePoseStream, CausalSigmasAreCalibratedOnTheTableScene) {
+  // The error / sigma of the causal pose against the simulator's truth
+  // over the frames of `headscan simulate --frames 300 --seed 1` (what
+  // bench_hwpose --mode causal prints): about 1 for the motion and the
+  // absolute rotation (the anchor's heading); the absolute translation is
+  // conservative (the slip scale's 2 % prior against the simulator's 1 %),
+  // never overconfident. Before the causal model the batch used the end of
+  // the session's tilt at every time: 1.9 on the rotation, 1.3-2.2 on the
+  // translation.
+  sim::SimulationOptions so;
+  so.frames = 300;
+  so.seed = 1;
+  const sim::SubjectChoice subject = sim::loadSubject(so);
+  const sim::ScanSimulation run(so, subject.mesh, subject.head_height_m, subject.source);
+  HardwarePoseOptions causal;
+  causal.mode = HardwarePoseMode::Causal;
+  const HardwarePoseEstimator hw(run.manifest(), run.imu().samples, run.trajectory().odometry(),
+                                 causal);
+  double zt = 0, zr = 0, mt = 0, mr = 0;
+  int n = 0, nm = 0;
+  for (int i = 0; i < run.frameCount(); ++i) {
+    const double t = run.frameTime(i);
+    const auto p = hw.poseAt(t);
+    const auto sg = hw.sigmaAt(t);
+    if (!p || !sg) continue;
+    const Pose g = run.cameraPose(t);
+    const Eigen::AngleAxisd ea(g.linear() * p->linear().transpose());
+    zt += (p->translation() - g.translation()).cwiseQuotient(sg->translation_m).squaredNorm() / 3;
+    zr += (ea.angle() * ea.axis()).cwiseQuotient(sg->rotation_rad).squaredNorm() / 3;
+    ++n;
+    if (i == 0) continue;
+    const double t0 = run.frameTime(i - 1);
+    const auto mo = hw.motionBetween(t0, t);
+    ASSERT_TRUE(mo);
+    const Pose gd = run.cameraPose(t0).inverse() * g;
+    const Eigen::Matrix3d R0 = run.cameraPose(t0).linear();
+    const Eigen::Vector3d et = R0 * (mo->delta.translation() - gd.translation());
+    const Eigen::AngleAxisd em(gd.linear().transpose() * mo->delta.linear());
+    mt += et.cwiseQuotient(mo->sigma.translation_m).squaredNorm() / 3;
+    mr += (R0 * (em.angle() * em.axis())).cwiseQuotient(mo->sigma.rotation_rad).squaredNorm() / 3;
+    ++nm;
+  }
+  ASSERT_GT(n, 290);
+  zt = std::sqrt(zt / n);
+  zr = std::sqrt(zr / n);
+  mt = std::sqrt(mt / nm);
+  mr = std::sqrt(mr / nm);
+  EXPECT_GT(mt, 0.6);
+  EXPECT_LT(mt, 1.3);
+  EXPECT_GT(mr, 0.6);
+  EXPECT_LT(mr, 1.3);
+  EXPECT_GT(zr, 0.6);
+  EXPECT_LT(zr, 1.3);
+  EXPECT_GT(zt, 0.25);
+  EXPECT_LT(zt, 1.3);
 }
 
 TEST(HardwarePoseStream, RefusesSamplesOutOfOrderAndHasNoPoseWithoutARobot) {
