@@ -11,6 +11,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkMapper.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -21,6 +22,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <QElapsedTimer>
 #include <QEvent>
@@ -31,8 +33,11 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <string>
+#include <unordered_map>
 
 #include "widgets/document.h"
 #include "widgets/lod_proxy.h"
@@ -40,6 +45,17 @@
 namespace headscan::studio {
 
 namespace {
+
+/// VTK's cell picker keeps what it hit (actors, their data) referenced until
+/// its next pick; forget() lets go of it once the result is read, so that a
+/// deleted layer's mesh is released at once.
+class ForgetfulPicker : public vtkCellPicker {
+ public:
+  static ForgetfulPicker* New();
+  vtkTypeMacro(ForgetfulPicker, vtkCellPicker);
+  void forget() { Initialize(); }
+};
+vtkStandardNewMacro(ForgetfulPicker);
 
 vtkSmartPointer<vtkPoints> toPoints(const std::vector<Vec3f>& pts) {
   auto arr = vtkSmartPointer<vtkFloatArray>::New();
@@ -77,25 +93,81 @@ vtkSmartPointer<vtkCellArray> toCells(const std::vector<vtkIdType>& flat, int si
   return cells;
 }
 
-vtkSmartPointer<vtkPolyData> meshToPolyData(const TriangleMesh& mesh, bool vertex_colours) {
+// Zero-copy views. A layer's mesh is immutable and shared, so VTK can draw
+// from its own buffers: copying the bust's 250k vertices and 500k faces into
+// VTK arrays took about 0.1 s of the GUI thread, most of it page faults, right
+// before the bust's first frame (issue 7: start-up). Each view keeps its mesh
+// alive in this registry until VTK releases the array.
+// Never destroyed: VTK may release an array while statics are torn down.
+std::mutex& viewsMutex() {
+  static auto* m = new std::mutex;
+  return *m;
+}
+std::unordered_multimap<void*, std::shared_ptr<const void>>& viewOwners() {
+  static auto* owners = new std::unordered_multimap<void*, std::shared_ptr<const void>>;
+  return *owners;
+}
+void releaseView(void* data) {
+  std::shared_ptr<const void> owner;  // dropped outside the lock
+  std::lock_guard<std::mutex> lock(viewsMutex());
+  if (auto it = viewOwners().find(data); it != viewOwners().end()) {
+    owner = std::move(it->second);
+    viewOwners().erase(it);
+  }
+}
+/// A VTK array of `tuples` tuples (one a T, e.g. a Vec3f of 3 floats) that
+/// reads `data` in place (VTK never writes into a mapper's input here) while
+/// `owner` lives.
+template <class Array, class T>
+vtkSmartPointer<Array> viewOf(const std::shared_ptr<const void>& owner, const T* data,
+                              std::size_t tuples) {
+  using Value = typename Array::ValueType;
+  static_assert(sizeof(T) % sizeof(Value) == 0);
+  constexpr int components = static_cast<int>(sizeof(T) / sizeof(Value));
+  auto arr = vtkSmartPointer<Array>::New();
+  arr->SetNumberOfComponents(components);
+  if (tuples == 0) return arr;
+  Value* values = reinterpret_cast<Value*>(const_cast<T*>(data));
+  {
+    std::lock_guard<std::mutex> lock(viewsMutex());
+    viewOwners().emplace(values, owner);
+  }
+  arr->SetArray(values, static_cast<vtkIdType>(tuples) * components, 0,
+                vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  arr->SetArrayFreeFunction(&releaseView);
+  return arr;
+}
+
+vtkSmartPointer<vtkPolyData> meshToPolyData(std::shared_ptr<const TriangleMesh> mesh,
+                                            bool vertex_colours) {
+  static_assert(sizeof(Vec3f) == 3 * sizeof(float) && sizeof(Vec3i) == 3 * sizeof(std::int32_t));
+  static_assert(sizeof(Rgb8) == 3);
   auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(toPoints(mesh.vertices));
-  std::vector<vtkIdType> flat;
-  flat.reserve(mesh.faces.size() * 3);
-  for (const auto& f : mesh.faces) {
-    flat.push_back(f.x());
-    flat.push_back(f.y());
-    flat.push_back(f.z());
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(viewOf<vtkFloatArray>(mesh, mesh->vertices.data(), mesh->vertices.size()));
+  poly->SetPoints(points);
+  // Triangles: the faces are the connectivity as they are (32-bit cell
+  // storage); only the offsets are written.
+  const std::size_t n = mesh->faces.size();
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  offsets->SetNumberOfTuples(static_cast<vtkIdType>(n + 1));
+  std::int32_t* o = offsets->GetPointer(0);
+  for (std::size_t i = 0; i <= n; ++i)
+    o[i] = static_cast<std::int32_t>(3 * i);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  // Connectivity is one value a tuple.
+  cells->SetData(offsets,
+                 viewOf<vtkTypeInt32Array>(
+                     mesh, reinterpret_cast<const std::int32_t*>(mesh->faces.data()), 3 * n));
+  poly->SetPolys(cells);
+  if (mesh->hasNormals())
+    poly->GetPointData()->SetNormals(
+        viewOf<vtkFloatArray>(mesh, mesh->normals.data(), mesh->normals.size()));
+  if (vertex_colours && mesh->hasColors()) {
+    auto colours = viewOf<vtkUnsignedCharArray>(mesh, mesh->colors.data(), mesh->colors.size());
+    colours->SetName("colours");
+    poly->GetPointData()->SetScalars(colours);
   }
-  poly->SetPolys(toCells(flat, 3));
-  if (mesh.hasNormals()) {
-    auto n = vtkSmartPointer<vtkFloatArray>::New();
-    n->SetNumberOfComponents(3);
-    n->SetNumberOfTuples(static_cast<vtkIdType>(mesh.normals.size()));
-    std::memcpy(n->GetPointer(0), mesh.normals.data(), mesh.normals.size() * sizeof(Vec3f));
-    poly->GetPointData()->SetNormals(n);
-  }
-  if (vertex_colours && mesh.hasColors()) poly->GetPointData()->SetScalars(toColours(mesh.colors));
   return poly;
 }
 
@@ -148,7 +220,7 @@ struct View3D::Impl {
   // a surface (the measured segment and its ends) is drawn there, after the
   // layers, on a cleared depth buffer.
   vtkSmartPointer<vtkRenderer> front;
-  vtkSmartPointer<vtkCellPicker> picker;
+  vtkSmartPointer<ForgetfulPicker> picker;
   vtkSmartPointer<vtkCallbackCommand> click;
   std::map<int, vtkSmartPointer<vtkActor>> layers;
   std::map<int, const void*> layer_geometry;  // what each layer actor was built from
@@ -227,7 +299,7 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
   impl_->still.setSingleShot(true);
   impl_->still.setInterval(250);
   connect(&impl_->still, &QTimer::timeout, this, [this] { setInteracting(false); });
-  impl_->picker = vtkSmartPointer<vtkCellPicker>::New();
+  impl_->picker = vtkSmartPointer<ForgetfulPicker>::New();
   impl_->picker->SetTolerance(0.002);
 
   // In measuring mode a left click picks a point instead of starting an orbit.
@@ -241,9 +313,10 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
     if (self->impl_->picker->Pick(pos[0], pos[1], 0, self->impl_->renderer)) {
       double p[3];
       self->impl_->picker->GetPickPosition(p);
+      const int layer = self->layerOfActor(self->impl_->picker->GetActor());
+      self->impl_->picker->forget();
       if (self->measuring_)
-        self->addMeasurePoint(Vec3d(p[0], p[1], p[2]),
-                              self->layerOfActor(self->impl_->picker->GetActor()));
+        self->addMeasurePoint(Vec3d(p[0], p[1], p[2]), layer);
       else
         emit self->pointPicked(Vec3d(p[0], p[1], p[2]));
     }
@@ -254,7 +327,24 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
   impl_->frame_start = vtkSmartPointer<vtkCallbackCommand>::New();
   impl_->frame_start->SetClientData(this);
   impl_->frame_start->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    static_cast<View3D*>(client)->impl_->frame_timer.start();
+    auto* self = static_cast<View3D*>(client);
+    self->impl_->frame_timer.start();
+    // VTK's frame buffer takes 8 samples a pixel by default: free on a GPU,
+    // but on a software rasteriser every frame shades and resolves them all.
+    // There, one sample and FXAA (a screen-space pass, Lottes 2009) keep the
+    // edges smooth at a fraction of the cost (issue 7: the orbit). Decided
+    // here, with the context current but before the frame creates its
+    // buffers: decided after the first frame, that frame cleared 8 samples a
+    // pixel (about 0.2 s on llvmpipe at start-up) and the next one built the
+    // buffers again, one sample and the FXAA pass, as the bust came in.
+    if (!self->impl_->renderer_checked) {
+      self->impl_->renderer_checked = true;
+      if (softwareRenderer(self->impl_->window)) {
+        self->impl_->window->SetMultiSamples(0);
+        self->impl_->renderer->UseFXAAOn();
+        self->software_ = true;
+      }
+    }
   });
   impl_->frame_end = vtkSmartPointer<vtkCallbackCommand>::New();
   impl_->frame_end->SetClientData(this);
@@ -263,18 +353,6 @@ View3D::View3D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(
     const qint64 ns =
         self->impl_->frame_timer.isValid() ? self->impl_->frame_timer.nsecsElapsed() : 0;
     emit self->frameRendered(double(ns) / 1e6);
-    if (!self->impl_->renderer_checked) {
-      self->impl_->renderer_checked = true;
-      // VTK's frame buffer takes 8 samples a pixel by default: free on a GPU,
-      // but on a software rasteriser every frame shades and resolves them all.
-      // There, one sample and FXAA (a screen-space pass, Lottes 2009) keep
-      // the edges smooth at a fraction of the cost (issue 7: the orbit).
-      if (softwareRenderer(self->impl_->window)) {
-        self->impl_->window->SetMultiSamples(0);
-        self->impl_->renderer->UseFXAAOn();
-        self->software_ = true;
-      }
-    }
     if (!self->impl_->pending_proxies.empty())
       QTimer::singleShot(0, self, [self] {
         auto pending = std::move(self->impl_->pending_proxies);
@@ -385,8 +463,9 @@ void View3D::requestProxy(int id, std::shared_ptr<const TriangleMesh> mesh, bool
           });
   watcher->setFuture(QtConcurrent::run([mesh, vertex_colours]() -> vtkSmartPointer<vtkPolyData> {
     try {
-      const TriangleMesh proxy = makeInteractionProxy(*mesh, lodTargetTriangles());
-      return meshToPolyData(proxy, vertex_colours);
+      return meshToPolyData(
+          std::make_shared<const TriangleMesh>(makeInteractionProxy(*mesh, lodTargetTriangles())),
+          vertex_colours);
     } catch (const std::exception&) {
       return nullptr;  // no proxy: the full mesh is drawn while dragging too
     }
@@ -446,7 +525,7 @@ void View3D::syncLayer(int id) {
     removeLayerActor(id);
     vtkSmartPointer<vtkActor> actor;
     if (l->mesh && !l->mesh->empty()) {
-      actor = actorFor(meshToPolyData(*l->mesh, l->use_vertex_colours), true);
+      actor = actorFor(meshToPolyData(l->mesh, l->use_vertex_colours), true);
     } else if (l->cloud && !l->cloud->empty()) {
       actor = actorFor(cloudToPolyData(*l->cloud), false);
       actor->GetProperty()->SetPointSize(2);
@@ -468,7 +547,7 @@ void View3D::setOverlayMesh(const QString& key, std::shared_ptr<const TriangleMe
                             const QColor& colour, double opacity, bool vertex_colours) {
   removeOverlay(key);
   if (!mesh || mesh->empty()) return;
-  auto actor = actorFor(meshToPolyData(*mesh, vertex_colours), true);
+  auto actor = actorFor(meshToPolyData(mesh, vertex_colours), true);
   setColour(actor, colour, opacity);
   impl_->renderer->AddActor(actor);
   impl_->overlays[key] = actor;
@@ -703,6 +782,7 @@ std::optional<Vec3d> View3D::pick(int x, int y) {
   if (!impl_->picker->Pick(px, py, 0, impl_->renderer)) return std::nullopt;
   double p[3];
   impl_->picker->GetPickPosition(p);
+  impl_->picker->forget();  // holds nothing it hit (see the click callback)
   return Vec3d(p[0], p[1], p[2]);
 }
 

@@ -117,7 +117,7 @@ class View3D : public QWidget {
   static constexpr std::size_t lodTargetTriangles() { return 60000; }
   /// Triangles the next frame draws (visible layers and overlays).
   std::size_t drawnTriangles() const;
-  /// Whether the view draws with a software rasteriser (known after the
+  /// Whether the view draws with a software rasteriser (known from the
   /// first frame); it then draws one sample a pixel with FXAA, not 8x MSAA.
   bool softwareRendering() const { return software_; }
   /// Whether layer `id` has its interaction proxy yet.

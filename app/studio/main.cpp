@@ -34,12 +34,16 @@ void mark(const char* what) {
   if (timingOn()) {
     // Processor time of all threads too: on a loaded machine the wall time
     // mostly measures the other processes.
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    const double cpu_ms = (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
-                          (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
-    std::fprintf(stderr, "timing: %8.1f ms wall %8.1f ms cpu  %s\n",
-                 double(startClock().nsecsElapsed()) / 1e6, cpu_ms, what);
+    // The GUI thread's own share is what the first frames wait for.
+    auto ms = [](const rusage& u) {
+      return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+             (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+    };
+    rusage all{}, gui{};
+    getrusage(RUSAGE_SELF, &all);
+    getrusage(RUSAGE_THREAD, &gui);
+    std::fprintf(stderr, "timing: %8.1f ms wall %8.1f ms cpu %8.1f ms gui-cpu  %s\n",
+                 double(startClock().nsecsElapsed()) / 1e6, ms(all), ms(gui), what);
   }
 }
 }  // namespace

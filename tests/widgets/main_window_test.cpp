@@ -459,6 +459,55 @@ class MainWindowTest : public QObject {
   // A figure, not an assertion (speed targets belong to benchmarks): the
   // time per frame while orbiting a million-triangle mesh on this machine's
   // renderer (Mesa under Xvfb in CI).
+  // The view draws a layer's mesh from the mesh's own buffers (no copy at
+  // start-up): what it draws and picks must be that mesh, the mesh must live
+  // as long as it is drawn, and be released once no layer shows it. The
+  // software rasteriser's one-sample set-up is chosen before the first frame.
+  void drawsTheMeshInPlaceAndReleasesIt() {
+    Document doc;
+    View3D view;
+    view.resize(480, 360);
+    view.setDocument(&doc);
+    bool software_at_first_frame = false, first = true;
+    connect(&view, &View3D::frameRendered, &view, [&](double) {
+      if (first) software_at_first_frame = view.softwareRendering();
+      first = false;
+    });
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QVERIFY(QTest::qWaitFor([&] { return !first; }, 10000));
+    // Xvfb draws with Mesa's llvmpipe.
+    QVERIFY(software_at_first_frame);
+
+    const double radius = 0.1;
+    const Vec3d centre(0.02, -0.01, 0.03);
+    auto mesh = std::make_shared<TriangleMesh>(icosphere(4, radius, centre));
+    mesh->computeVertexNormals();
+    const std::weak_ptr<TriangleMesh> weak = mesh;
+    Layer l;
+    l.name = QStringLiteral("sphere");
+    l.mesh = mesh;
+    mesh.reset();
+    doc.undoStack()->push(new AddLayerCommand(&doc, l));
+    l.mesh.reset();
+    view.setStandardView(StandardView::Front);
+    const QImage image = view.grabImage();
+    QVERIFY(!image.isNull());
+    // Rays through the middle and off-centre hit the sphere's surface.
+    for (const QPoint px : {QPoint(240, 180), QPoint(270, 160), QPoint(215, 200)}) {
+      const auto hit = view.pick(px.x(), px.y());
+      QVERIFY2(hit, qPrintable(QStringLiteral("no hit at %1,%2").arg(px.x()).arg(px.y())));
+      // An icosphere's flat faces lie inside its sphere by < 0.2 % at 4 subdivisions.
+      QVERIFY2(std::abs((*hit - centre).norm() - radius) < 0.002 * radius + 1e-5,
+               qPrintable(QString::number((*hit - centre).norm(), 'g', 8)));
+    }
+    QVERIFY(!weak.expired());  // the document (and the view) hold it
+    doc.undoStack()->undo();
+    doc.undoStack()->clear();  // nothing left to redo: only the view could hold it
+    (void)view.grabImage();
+    QVERIFY(weak.expired());
+  }
+
   void reportsTheFrameTimeOfAMillionTriangles() {
     // (709 - 1)^2 * 2 = 1,002,528 triangles: a wavy sheet.
     auto mesh =
