@@ -395,8 +395,62 @@ class DeviceRobotWizardTest : public QObject {
     run->advance(200.0);
     QVERIFY(run->loopClosed());
     test::saveScreenshot(w, QStringLiteral("robot-loop-3-closed"));
+    // Driven again and cut short by the emergency stop: its banner in French.
+    run->start();
+    QCOMPARE(run->phase(), RobotLoopRunPage::Phase::Running);
+    run->advance(10.0);
+    run->emergencyStop();
+    QVERIFY(run->emergency());
+    QVERIFY2(run->closureLabel()->text().startsWith(QStringLiteral("ARRÊT D'URGENCE")),
+             qPrintable(run->closureLabel()->text()));
+    test::saveScreenshot(w, QStringLiteral("robot-loop-4-emergency"));
     w->reject();
     installLanguage(QStringLiteral("en"));
+  }
+
+  void wizardLogLinesFollowTheLanguage() {
+    // A line a wizard logged is written again in a language chosen later,
+    // with that language's decimals, even once the wizard is closed.
+    QVERIFY(installLanguage(QStringLiteral("en")));
+    struct English {
+      ~English() { installLanguage(QStringLiteral("en")); }
+    } english;
+    std::unique_ptr<QWizard> base(
+        createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
+    auto* w = qobject_cast<RobotLoopWizard*>(base.get());
+    QVERIFY(w);
+    w->settings().replay_speed = 0;
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    w->next();
+    auto* run = w->runPage();
+    run->start();
+    QVERIFY(test::waitIdle(run->tasks(), 300000));
+    run->advance(12.5);
+    const double t = run->time();
+    QVERIFY(t > 1.0);
+    const int before = int(log_.entries().size());
+    run->emergencyStop();
+    int line = -1;
+    for (int i = before; i < int(log_.entries().size()); ++i)
+      if (log_.entries()[i].message().startsWith(QStringLiteral("Robot emergency stop at ")))
+        line = i;
+    QVERIFY2(line >= 0, qPrintable(log_.lines().join(QLatin1Char('\n'))));
+    QCOMPARE(log_.entries()[line].message(),
+             QStringLiteral("Robot emergency stop at %1 s")
+                 .arg(QLocale(QLocale::English, QLocale::UnitedStates).toString(t, 'f', 1)));
+    base.reset();  // the line outlives the wizard
+
+    QVERIFY(installLanguage(QStringLiteral("fr")));
+    const QString french = log_.entries()[line].message();
+    QCOMPARE(french, QStringLiteral("Arrêt d'urgence du robot à %1 s")
+                         .arg(QLocale(QLocale::French, QLocale::France).toString(t, 'f', 1)));
+    QVERIFY(french.contains(QLatin1Char(',')));  // 12,5: the French decimal comma
+    QVERIFY(log_.lines()[line].endsWith(french));
+    QVERIFY(installLanguage(QStringLiteral("zh_CN")));
+    const QString chinese = log_.entries()[line].message();
+    QVERIFY2(chinese.contains(QStringLiteral("紧急停止")), qPrintable(chinese));
+    QVERIFY(!chinese.contains(QStringLiteral("urgence")));
   }
 
   void screenshotsInFrenchAndChinese() {

@@ -33,7 +33,7 @@ void DeviceCheckWizard::accept() {
     if ((d.kind == DeviceEntry::SimKinect || d.usb.kind == UsbKind::KinectV2) &&
         test_->passed(row)) {
       context_.settings->setDepthDevice(d.id);
-      context_.log->info(tr("Depth camera: %1").arg(d.name));
+      context_.log->info([name = d.name] { return tr("Depth camera: %1").arg(name); });
       break;
     }
   }
@@ -42,7 +42,7 @@ void DeviceCheckWizard::accept() {
     const DeviceEntry& d = devices[std::size_t(row)];
     if (d.kind == DeviceEntry::SerialBoard && test_->passed(row)) {
       context_.settings->setRobotPort(d.port);
-      context_.log->info(tr("Robot board: %1").arg(d.port));
+      context_.log->info([port = d.port] { return tr("Robot board: %1").arg(port); });
       break;
     }
   }

@@ -150,7 +150,7 @@ DeviceTestPage::DeviceTestPage(DeviceCheckWizard* wizard) : QWizardPage(wizard),
   layout->addWidget(progress);
   connect(tasks_, &TaskRunner::finished, this, &QWizardPage::completeChanged);
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
-    wizard_->context().log->error(tr("Device test failed: %1").arg(m));
+    wizard_->context().log->error([m] { return tr("Device test failed: %1").arg(m); });
   });
 }
 

@@ -109,7 +109,7 @@ HausdorffAlignPage::HausdorffAlignPage(HausdorffWizard* wizard)
   });
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
     result_->setText(tr("Alignment failed: %1").arg(m));
-    wizard_->context().log->error(tr("Alignment failed: %1").arg(m));
+    wizard_->context().log->error([m] { return tr("Alignment failed: %1").arg(m); });
   });
   connect(tasks_, &TaskRunner::cancelled, this,
           [this] { result_->setText(tr("Alignment cancelled.")); });
@@ -226,29 +226,31 @@ bool HausdorffAlignPage::runAlignment() {
         st.a_aligned = out.aligned;
         st.result.reset();
         done_ = true;
-        const auto& r = out.result;
-        const QLocale loc = locale();
-        // English has no translator to pick the plural form of %n, so the
-        // two English forms are two strings (each with the forms of every
-        // language in the .ts files).
-        const int n = r.iterations;
-        const DistanceAxis rms = DistanceAxis::forValue(r.rms_point_to_plane * st.to_mm);
-        const QString iterations =
-            n == 1 ? tr("ICP: %n iteration", nullptr, n) : tr("ICP: %n iterations", nullptr, n);
-        // One short line per figure, so that none wraps in the side column.
-        const QStringList lines{
-            tr("Rotation: %1°").arg(loc.toString(r.transform.angle() * 180.0 / M_PI, 'f', 2)),
-            tr("Translation: %1 mm")
-                .arg(loc.toString(r.transform.translation.norm() * st.to_mm, 'f', 2)),
-            tr("Scale: %1").arg(loc.toString(r.transform.scale, 'f', 5)),
-            r.converged ? tr("%1, converged").arg(iterations)
-                        : tr("%1, not converged").arg(iterations),
-            tr("RMS point-to-plane: %1").arg(rms.text(r.rms_point_to_plane * st.to_mm, loc)),
-            tr("Pairs kept: %1 %").arg(loc.toString(r.kept_fraction * 100.0, 'f', 0))};
-        result_->setText(lines.join(QLatin1Char('\n')));
-        wizard_->context().log->info(
-            tr("Aligned %1 onto %2: %3")
-                .arg(st.a_name, st.b_name, lines.join(QStringLiteral("; "))));
+        // One short line per figure, so that none wraps in the side column;
+        // a function of the language, so that the log line follows a change.
+        const auto lines = [r = out.result, to_mm = st.to_mm] {
+          const QLocale loc;
+          // English has no translator to pick the plural form of %n, so the
+          // two English forms are two strings (each with the forms of every
+          // language in the .ts files).
+          const int n = r.iterations;
+          const DistanceAxis rms = DistanceAxis::forValue(r.rms_point_to_plane * to_mm);
+          const QString iterations =
+              n == 1 ? tr("ICP: %n iteration", nullptr, n) : tr("ICP: %n iterations", nullptr, n);
+          return QStringList{
+              tr("Rotation: %1°").arg(loc.toString(r.transform.angle() * 180.0 / M_PI, 'f', 2)),
+              tr("Translation: %1 mm")
+                  .arg(loc.toString(r.transform.translation.norm() * to_mm, 'f', 2)),
+              tr("Scale: %1").arg(loc.toString(r.transform.scale, 'f', 5)),
+              r.converged ? tr("%1, converged").arg(iterations)
+                          : tr("%1, not converged").arg(iterations),
+              tr("RMS point-to-plane: %1").arg(rms.text(r.rms_point_to_plane * to_mm, loc)),
+              tr("Pairs kept: %1 %").arg(loc.toString(r.kept_fraction * 100.0, 'f', 0))};
+        };
+        result_->setText(lines().join(QLatin1Char('\n')));
+        wizard_->context().log->info([lines, a = st.a_name, b = st.b_name] {
+          return tr("Aligned %1 onto %2: %3").arg(a, b, lines().join(QStringLiteral("; ")));
+        });
         showPreview();
       });
 }

@@ -188,8 +188,9 @@ void HausdorffPickPage::openReference(const QString& path) {
       [path](const Progress& p) { return loadGeometry(path, p); },
       [this, doc, path](LoadedGeometry& g) {
         if (!g.mesh) {
-          wizard_->context().log->error(
-              tr("%1: a point cloud cannot be a reference; choose a mesh").arg(path));
+          wizard_->context().log->error([path] {
+            return tr("%1: a point cloud cannot be a reference; choose a mesh").arg(path);
+          });
           return;
         }
         Layer layer;

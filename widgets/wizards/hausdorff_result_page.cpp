@@ -88,7 +88,7 @@ HausdorffResultPage::HausdorffResultPage(HausdorffWizard* wizard)
   });
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
     status_->setText(tr("The comparison failed: %1").arg(m));
-    wizard_->context().log->error(tr("The comparison failed: %1").arg(m));
+    wizard_->context().log->error([m] { return tr("The comparison failed: %1").arg(m); });
   });
   connect(tasks_, &TaskRunner::cancelled, this,
           [this] { status_->setText(tr("Cancelled. Press Compute again to restart.")); });
@@ -249,7 +249,9 @@ bool HausdorffResultPage::exportReport(const QString& path) {
   const double k = s.to_mm;
   QFile file(path);
   if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
-    wizard_->context().log->error(tr("%1: cannot be written (%2)").arg(path, file.errorString()));
+    wizard_->context().log->error([path, why = file.errorString()] {
+      return tr("%1: cannot be written (%2)").arg(path, why);
+    });
     return false;
   }
   auto stats = [k](const compare::DistanceStats& d) {
@@ -305,7 +307,7 @@ bool HausdorffResultPage::exportReport(const QString& path) {
     if (s.distance.both_directions) line(QStringLiteral("B->A"), r.b_to_a.stats);
     out << "hausdorff,," << QString::number(r.hausdorff * k, 'f', 6) << ",,,\n";
   }
-  wizard_->context().log->info(tr("Comparison report written to %1").arg(path));
+  wizard_->context().log->info([path] { return tr("Comparison report written to %1").arg(path); });
   return true;
 }
 

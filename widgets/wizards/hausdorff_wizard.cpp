@@ -74,8 +74,11 @@ void HausdorffWizard::accept() {
     layer.comparison = figures;
     if (const Layer* a = context_.document->find(s.a_layer)) layer.units = a->units;
     context_.document->undoStack()->push(new AddLayerCommand(context_.document, layer));
-    context_.log->info(
-        tr("Comparison %1: Hausdorff %2 mm").arg(layer.name).arg(figures->hausdorff_mm, 0, 'f', 3));
+    // The layer's name as given (it is the technician's to rename); the
+    // figure in the present language's decimals.
+    context_.log->info([name = layer.name, mm = figures->hausdorff_mm] {
+      return tr("Comparison %1: Hausdorff %2 mm").arg(name, QLocale().toString(mm, 'f', 3));
+    });
   }
   QWizard::accept();
 }

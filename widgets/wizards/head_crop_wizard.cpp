@@ -69,12 +69,15 @@ void HeadCropWizard::accept() {
                                        {"area_kept_m2", s.report.area_kept}};
         writeStageRecord(s.session_dir.toStdString(), "select",
                          makeSelectionRecord(s.params, sel, result));
-        context_.log->info(tr("Selection recorded in %1").arg(s.session_dir));
+        context_.log->info(
+            [dir = s.session_dir] { return tr("Selection recorded in %1").arg(dir); });
       } catch (const std::exception& e) {
         context_.log->warning(QString::fromUtf8(e.what()));
       }
     }
-    context_.log->info(tr("Head cropped: %1 triangles kept").arg(s.report.faces_kept));
+    context_.log->info([kept = s.report.faces_kept] {
+      return tr("Head cropped: %1 triangles kept").arg(QLocale().toString(qulonglong(kept)));
+    });
   }
   QWizard::accept();
 }

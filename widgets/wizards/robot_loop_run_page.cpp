@@ -291,7 +291,7 @@ void RobotLoopRunPage::emergencyStop() {
   closure_->setStyleSheet(
       QStringLiteral("QLabel { color: white; background: #c0392b; padding: 6px; }"));
   wizard_->context().log->warning(
-      tr("Robot emergency stop at %1 s").arg(locale().toString(t_, 'f', 1)));
+      [t = t_] { return tr("Robot emergency stop at %1 s").arg(QLocale().toString(t, 'f', 1)); });
 }
 
 double RobotLoopRunPage::turnedDegrees() const {
@@ -327,9 +327,10 @@ void RobotLoopRunPage::advance(double seconds) {
     t_ = steps.back().t;
     if (run_->closure < steps.size()) {
       setPhase(Phase::Closed);
-      wizard_->context().log->info(
-          tr("Loop closed after %1 s, %2 cm from the start by odometry")
-              .arg(locale().toString(t_, 'f', 1), locale().toString(gap() * 100, 'f', 1)));
+      wizard_->context().log->info([t = t_, cm = gap() * 100] {
+        return tr("Loop closed after %1 s, %2 cm from the start by odometry")
+            .arg(QLocale().toString(t, 'f', 1), QLocale().toString(cm, 'f', 1));
+      });
     } else {
       setPhase(Phase::Stopped);
     }

@@ -130,7 +130,7 @@ ScaleExportPage::ScaleExportPage(ScaleWizard* wizard) : QWizardPage(wizard), wiz
   connect(send_, &QPushButton::clicked, this, [this] { send(); });
   connect(tasks_, &TaskRunner::failed, this, [this](const QString& t, const QString& m) {
     result_->setText(tr("%1 failed: %2").arg(t, m));
-    wizard_->context().log->error(tr("%1 failed: %2").arg(t, m));
+    wizard_->context().log->error([t, m] { return tr("%1 failed: %2").arg(t, m); });
   });
   connect(tasks_, &TaskRunner::cancelled, this, [this] { result_->setText(tr("Cancelled.")); });
   connect(tasks_, &TaskRunner::finished, this, [this] {
@@ -236,12 +236,15 @@ bool ScaleExportPage::writeStl() {
         const Vec3d size = out.mesh->bounds().size();
         const Eigen::Vector3d v = st.printer.build_volume_mm;
         const bool fits = (size.array() <= v.array() + 1e-6).all();
-        const QLocale loc = locale();
-        const QString shell =
-            tr("Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.")
-                .arg(loc.toString(size.x(), 'f', 1), loc.toString(size.y(), 'f', 1),
-                     loc.toString(size.z(), 'f', 1),
-                     loc.toString(qulonglong(out.mesh->faces.size())));
+        // A function of the language: the log line is written again after a
+        // language change.
+        const auto shellText = [size, faces = qulonglong(out.mesh->faces.size())] {
+          const QLocale loc;
+          return tr("Printed size (printable shell): %1 × %2 × %3 mm, %4 triangles.")
+              .arg(loc.toString(size.x(), 'f', 1), loc.toString(size.y(), 'f', 1),
+                   loc.toString(size.z(), 'f', 1), loc.toString(faces));
+        };
+        const QString shell = shellText();
         const QString printer = QString::fromStdString(st.printer.name);
         result_->setText(shell + QLatin1Char('\n') +
                          (fits ? tr("It fits the %1.").arg(printer)
@@ -249,8 +252,9 @@ bool ScaleExportPage::writeStl() {
                          QLatin1Char('\n') + tr("Written to %1").arg(QFileInfo(path).fileName()));
         result_->setToolTip(QDir::toNativeSeparators(path));
         showOnBed(out.mesh, QColor(120, 200, 160));
-        wizard_->context().log->info(
-            tr("%1 written: %2").arg(QDir::toNativeSeparators(path), shell));
+        wizard_->context().log->info([path, shellText] {
+          return tr("%1 written: %2").arg(QDir::toNativeSeparators(path), shellText());
+        });
       });
 }
 
@@ -293,7 +297,8 @@ bool ScaleExportPage::send() {
       },
       [this](UploadResult& r) {
         result_->setText(tr("Sent: %1").arg(QString::fromStdString(r.url)));
-        wizard_->context().log->info(result_->text());
+        wizard_->context().log->info(
+            [url = QString::fromStdString(r.url)] { return tr("Sent: %1").arg(url); });
       });
 }
 
