@@ -158,7 +158,8 @@ LiveScanRunPage::LiveScanRunPage(LiveScanWizard* wizard) : QWizardPage(wizard), 
   });
   connect(tasks_, &TaskRunner::failed, this, [this](const QString&, const QString& m) {
     status_->setText(tr("The scan failed: %1").arg(m));
-    wizard_->context().log->error(tr("The scan failed: %1").arg(m));
+    // A function of the language, so the line is re-translated after a switch.
+    wizard_->context().log->error([m] { return tr("The scan failed: %1").arg(m); });
   });
   connect(tasks_, &TaskRunner::cancelled, this,
           [this] { status_->setText(tr("Scan cancelled; nothing kept.")); });

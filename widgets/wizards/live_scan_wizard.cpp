@@ -60,7 +60,9 @@ void LiveScanWizard::accept() {
     layer.mesh = mesh;
     layer.colour = QColor(205, 200, 190);
     context_.document->undoStack()->push(new AddLayerCommand(context_.document, layer));
-    context_.log->info(tr("Scan added: %1 triangles").arg(mesh->faces.size()));
+    context_.log->info([n = qulonglong(mesh->faces.size())] {
+      return tr("Scan added: %1 triangles").arg(QLocale().toString(n));
+    });
   }
   QWizard::accept();
 }
