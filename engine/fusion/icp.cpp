@@ -3,6 +3,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -12,96 +16,197 @@
 namespace headscan::fusion {
 namespace {
 
-// Upper triangle of J^T J (21), J^T r (6), sum r^2, count.
-struct Normals {
-  double ata[21] = {};
-  double atb[6] = {};
-  double err = 0;
-  int count = 0;
-  int valid = 0;  // points that found a model point (before rejection)
-
-  void add(const Normals& o) {
-    for (int i = 0; i < 21; ++i)
-      ata[i] += o.ata[i];
-    for (int i = 0; i < 6; ++i)
-      atb[i] += o.atb[i];
-    err += o.err;
-    count += o.count;
-    valid += o.valid;
-  }
+// What one frame point needs to find and weigh its model point.
+struct Matching {
+  Eigen::Matrix3f R;  // frame camera -> world (the pose being refined)
+  Eigen::Vector3f t;
+  Eigen::Matrix3f Rm;  // world -> model camera
+  Eigen::Vector3f tm;
+  PinholeF K;
+  const PointMap* MV;
+  const PointMap* MN;
+  float max_d2, min_cos, huber_delta;
 };
 
-Normals accumulate(const PointMap& V, const PointMap& N, int stride, const ModelView& model,
-                   const Pose& T, float max_dist, float min_cos, float huber_delta) {
-  const Eigen::Matrix3f R = T.linear().cast<float>();
-  const Eigen::Vector3f t = T.translation().cast<float>();
+// The point-to-plane row of one frame point: 0 when it has no model point,
+// 1 when the model has one but it is rejected (distance, normal angle), 2
+// for an inlier with Jacobian J, residual and IRLS weight w.
+[[gnu::always_inline]] inline int matchPoint(const Matching& m, const Eigen::Vector3f& vc,
+                                             const Eigen::Vector3f& nc, float J[6], float& res,
+                                             float& w) {
+  if (!isValid(vc) || !isValid(nc)) return 0;
+  const Eigen::Vector3f p = m.R * vc + m.t;
+  const Eigen::Vector3f pm = m.Rm * p + m.tm;
+  if (pm.z() <= 0) return 0;
+  const int mu = static_cast<int>(roundNearest(m.K.fx * pm.x() / pm.z() + m.K.cx));
+  const int mv = static_cast<int>(roundNearest(m.K.fy * pm.y() / pm.z() + m.K.cy));
+  if (mu < 0 || mv < 0 || mu >= m.K.width || mv >= m.K.height) return 0;
+  const Eigen::Vector3f& q = (*m.MV)(mu, mv);
+  const Eigen::Vector3f& nq = (*m.MN)(mu, mv);
+  if (!isValid(q) || !isValid(nq)) return 0;
+  const Eigen::Vector3f d = p - q;
+  if (d.squaredNorm() > m.max_d2) return 1;
+  if ((m.R * nc).dot(nq) < m.min_cos) return 1;
+  res = nq.dot(d);
+  const Eigen::Vector3f c = p.cross(nq);
+  // IRLS weight of the Huber loss: quadratic inside delta, linear outside.
+  const float ar = std::fabs(res);
+  w = m.huber_delta > 0 && ar > m.huber_delta ? m.huber_delta / ar : 1.0f;
+  J[0] = c.x();
+  J[1] = c.y();
+  J[2] = c.z();
+  J[3] = nq.x();
+  J[4] = nq.y();
+  J[5] = nq.z();
+  return 2;
+}
+
+// Sums of one row in float: the upper triangle of J^T W J (21), -J^T W r
+// (6), r^2, inliers, points with a model point.
+struct RowSums {
+  float a[21] = {}, b[6] = {}, e = 0;
+  int cnt = 0, valid = 0;
+};
+
+void accumulateRow(const Matching& m, const Eigen::Vector3f* vrow, const Eigen::Vector3f* nrow,
+                   int width, int stride, RowSums& s) {
+  for (int u = 0; u < width; u += stride) {
+    float J[6], res, w;
+    const int k = matchPoint(m, vrow[u], nrow[u], J, res, w);
+    if (k == 0) continue;
+    ++s.valid;  // the model has something here to agree or disagree with
+    if (k == 1) continue;
+    int idx = 0;
+    for (int i = 0; i < 6; ++i) {
+      const float wJ = w * J[i];
+      for (int j = i; j < 6; ++j)
+        s.a[idx++] += wJ * J[j];
+      s.b[i] -= wJ * res;
+    }
+    s.e += res * res;
+    ++s.cnt;
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define HEADSCAN_ICP_AVX2 1
+bool haveAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+// accumulateRow with the 21 + 6 sums in AVX2 lanes: each sum gets the same
+// product (w J_i rounded, times J_j rounded) added in the same order as in
+// the scalar loop (no FMA), so the same bits; the scalar loop spent most
+// of its time moving the 27 sums between registers and memory.
+__attribute__((target("avx2"))) void accumulateRowAvx2(const Matching& m,
+                                                       const Eigen::Vector3f* vrow,
+                                                       const Eigen::Vector3f* nrow, int width,
+                                                       int stride, RowSums& s) {
+  // Lane k of the three sum vectors holds a[k] = sum of wJ_i J_j for the
+  // k-th (i, j), j >= i, in the scalar loop's order; lanes 21-23 unused
+  // (index 6: J's zero lane).
+  const __m256i i0 = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 1, 1);
+  const __m256i j0 = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 1, 2);
+  const __m256i i1 = _mm256_setr_epi32(1, 1, 1, 2, 2, 2, 2, 3);
+  const __m256i j1 = _mm256_setr_epi32(3, 4, 5, 2, 3, 4, 5, 3);
+  const __m256i i2 = _mm256_setr_epi32(3, 3, 4, 4, 5, 6, 6, 6);
+  const __m256i j2 = _mm256_setr_epi32(4, 5, 4, 5, 5, 6, 6, 6);
+  __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, b = a0;
+  for (int u = 0; u < width; u += stride) {
+    float J[6], res, w;
+    const int k = matchPoint(m, vrow[u], nrow[u], J, res, w);
+    if (k == 0) continue;
+    ++s.valid;
+    if (k == 1) continue;
+    const __m256 jv = _mm256_setr_ps(J[0], J[1], J[2], J[3], J[4], J[5], 0.0f, 0.0f);
+    const __m256 wj = _mm256_mul_ps(_mm256_set1_ps(w), jv);
+    a0 = _mm256_add_ps(
+        a0, _mm256_mul_ps(_mm256_permutevar8x32_ps(wj, i0), _mm256_permutevar8x32_ps(jv, j0)));
+    a1 = _mm256_add_ps(
+        a1, _mm256_mul_ps(_mm256_permutevar8x32_ps(wj, i1), _mm256_permutevar8x32_ps(jv, j1)));
+    a2 = _mm256_add_ps(
+        a2, _mm256_mul_ps(_mm256_permutevar8x32_ps(wj, i2), _mm256_permutevar8x32_ps(jv, j2)));
+    b = _mm256_sub_ps(b, _mm256_mul_ps(wj, _mm256_set1_ps(res)));
+    s.e += res * res;
+    ++s.cnt;
+  }
+  alignas(32) float lanes[32];
+  _mm256_store_ps(lanes, a0);
+  _mm256_store_ps(lanes + 8, a1);
+  _mm256_store_ps(lanes + 16, a2);
+  _mm256_store_ps(lanes + 24, b);
+  for (int i = 0; i < 21; ++i)
+    s.a[i] = lanes[i];
+  for (int i = 0; i < 6; ++i)
+    s.b[i] = lanes[24 + i];
+}
+#endif
+
+}  // namespace
+
+void PointToPlaneSums::add(const PointToPlaneSums& o) {
+  for (int i = 0; i < 21; ++i)
+    ata[i] += o.ata[i];
+  for (int i = 0; i < 6; ++i)
+    atb[i] += o.atb[i];
+  err += o.err;
+  count += o.count;
+  valid += o.valid;
+}
+
+PointToPlaneSums pointToPlaneSums(const PointMap& V, const PointMap& N, int stride,
+                                  const ModelView& model, const Pose& T, float max_dist,
+                                  float min_cos, float huber_delta, bool vectorised) {
+  Matching m;
+  m.R = T.linear().cast<float>();
+  m.t = T.translation().cast<float>();
   const Pose Tm_inv = model.pose.inverse();
-  const Eigen::Matrix3f Rm = Tm_inv.linear().cast<float>();
-  const Eigen::Vector3f tm = Tm_inv.translation().cast<float>();
-  const PinholeF& K = model.camera;
-  const PointMap& MV = *model.vertices;
-  const PointMap& MN = *model.normals;
-  const float max_d2 = max_dist * max_dist;
+  m.Rm = Tm_inv.linear().cast<float>();
+  m.tm = Tm_inv.translation().cast<float>();
+  m.K = model.camera;
+  m.MV = model.vertices;
+  m.MN = model.normals;
+  m.max_d2 = max_dist * max_dist;
+  m.min_cos = min_cos;
+  m.huber_delta = huber_delta;
+#ifdef HEADSCAN_ICP_AVX2
+  const bool simd = vectorised && haveAvx2();
+#else
+  (void)vectorised;
+#endif
   const int rows = (V.height + stride - 1) / stride;
   return tbb::parallel_reduce(
-      tbb::blocked_range<int>(0, rows), Normals{},
-      [&](const tbb::blocked_range<int>& r, Normals acc) {
+      tbb::blocked_range<int>(0, rows), PointToPlaneSums{},
+      [&](const tbb::blocked_range<int>& r, PointToPlaneSums acc) {
         // Float accumulation within a row, double across rows: exact enough
         // and twice as fast as double everywhere.
         for (int rv = r.begin(); rv < r.end(); ++rv) {
           const int v = rv * stride;
-          float a[21] = {}, b[6] = {}, e = 0;
-          int cnt = 0, valid = 0;
-          const Eigen::Vector3f* vrow = V.row(v);
-          const Eigen::Vector3f* nrow = N.row(v);
-          for (int u = 0; u < V.width; u += stride) {
-            const Eigen::Vector3f& vc = vrow[u];
-            const Eigen::Vector3f& nc = nrow[u];
-            if (!isValid(vc) || !isValid(nc)) continue;
-            const Eigen::Vector3f p = R * vc + t;
-            const Eigen::Vector3f pm = Rm * p + tm;
-            if (pm.z() <= 0) continue;
-            const int mu = static_cast<int>(roundNearest(K.fx * pm.x() / pm.z() + K.cx));
-            const int mv = static_cast<int>(roundNearest(K.fy * pm.y() / pm.z() + K.cy));
-            if (mu < 0 || mv < 0 || mu >= K.width || mv >= K.height) continue;
-            const Eigen::Vector3f& q = MV(mu, mv);
-            const Eigen::Vector3f& nq = MN(mu, mv);
-            if (!isValid(q) || !isValid(nq)) continue;
-            ++valid;  // the model has something here to agree or disagree with
-            const Eigen::Vector3f d = p - q;
-            if (d.squaredNorm() > max_d2) continue;
-            if ((R * nc).dot(nq) < min_cos) continue;
-            const float res = nq.dot(d);
-            const Eigen::Vector3f c = p.cross(nq);
-            // IRLS weight of the Huber loss: quadratic inside delta, linear outside.
-            const float ar = std::fabs(res);
-            const float w = huber_delta > 0 && ar > huber_delta ? huber_delta / ar : 1.0f;
-            const float J[6] = {c.x(), c.y(), c.z(), nq.x(), nq.y(), nq.z()};
-            int k = 0;
-            for (int i = 0; i < 6; ++i) {
-              const float wJ = w * J[i];
-              for (int j = i; j < 6; ++j)
-                a[k++] += wJ * J[j];
-              b[i] -= wJ * res;
-            }
-            e += res * res;
-            ++cnt;
-          }
+          RowSums s;
+#ifdef HEADSCAN_ICP_AVX2
+          if (simd)
+            accumulateRowAvx2(m, V.row(v), N.row(v), V.width, stride, s);
+          else
+#endif
+            accumulateRow(m, V.row(v), N.row(v), V.width, stride, s);
           for (int i = 0; i < 21; ++i)
-            acc.ata[i] += a[i];
+            acc.ata[i] += s.a[i];
           for (int i = 0; i < 6; ++i)
-            acc.atb[i] += b[i];
-          acc.err += e;
-          acc.count += cnt;
-          acc.valid += valid;
+            acc.atb[i] += s.b[i];
+          acc.err += s.e;
+          acc.count += s.cnt;
+          acc.valid += s.valid;
         }
         return acc;
       },
-      [](Normals x, const Normals& y) {
+      [](PointToPlaneSums x, const PointToPlaneSums& y) {
         x.add(y);
         return x;
       });
 }
+
+namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -146,8 +251,9 @@ IcpResult alignFrameToModel(const DepthPyramid& frame, const ModelView& model, c
     // Coarser levels see coarser points: allow proportionally larger gaps.
     const float max_dist = static_cast<float>(params.max_distance_m);
     for (int it = 0; it < params.iterations[l]; ++it) {
-      const Normals s = accumulate(frame.vertices[l], frame.normals[l], stride, model, T, max_dist,
-                                   min_cos, static_cast<float>(params.huber_delta_m));
+      const PointToPlaneSums s =
+          pointToPlaneSums(frame.vertices[l], frame.normals[l], stride, model, T, max_dist, min_cos,
+                           static_cast<float>(params.huber_delta_m));
       ++result.iterations;
       if (l == 0) {
         result.inliers = s.count;

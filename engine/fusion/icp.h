@@ -46,6 +46,31 @@ struct IcpPrior {
   Eigen::Vector3d sigma_translation_m = Eigen::Vector3d::Constant(0.003);
 };
 
+/// The sums of one ICP iteration's point-to-plane normal equations.
+struct PointToPlaneSums {
+  double ata[21] = {};  // upper triangle of J^T W J, row by row
+  double atb[6] = {};   // -J^T W r
+  double err = 0;       // sum of r^2 over the inliers
+  int count = 0;        // inliers
+  int valid = 0;        // frame points that found a model point (before rejection)
+
+  void add(const PointToPlaneSums& o);
+};
+
+/// One iteration's sums: the frame's points (`vertices`, `normals`, camera
+/// frame; every `stride`-th pixel of every `stride`-th row) moved by `T`
+/// (T_world_camera), each matched to the model point it projects onto,
+/// rejected beyond `max_distance_m` or when the normals' cosine is below
+/// `min_normal_cos`, weighted by Huber's IRLS weight (`huber_delta_m`, 0:
+/// none). Rows are summed in float, rows into the double totals, in
+/// parallel. `vectorised` (default) sums a row in AVX2 lanes where the
+/// processor has it, each sum getting the same rounded products in the same
+/// order as the scalar loop (false): the same bits (tested).
+PointToPlaneSums pointToPlaneSums(const PointMap& vertices, const PointMap& normals, int stride,
+                                  const ModelView& model, const Pose& T, float max_distance_m,
+                                  float min_normal_cos, float huber_delta_m,
+                                  bool vectorised = true);
+
 /// Aligns `frame` (camera-frame pyramid) to `model`, starting from `initial`
 /// (T_world_camera). With a `prior`, minimises the MAP cost
 ///   sum_i rho(n_i . (T p_i - q_i)) / sigma_point^2 + |log(T_prior T^-1)|^2_Lambda

@@ -2,9 +2,11 @@
 #include "engine/fusion/icp.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "engine/fusion/depth_pyramid.h"
 #include "synthetic_scene.h"
@@ -29,6 +31,41 @@ void buildPyramid(const DepthImage& img, const FusionParams& params, DepthPyrami
   depthToMetres(img, raw);
   bilateralFilter(raw, params.filter, pyr.depth[0]);
   pyr.build(img.intrinsics, params.icp.levels, static_cast<float>(params.filter.sigma_depth_m));
+}
+
+TEST(IcpSums, VectorisedRowSumsGiveTheSameBitsAsTheScalarLoop) {
+  // A frame moved against the model (some points rejected, some weighted
+  // by Huber): every sum, count and the error the same bits either way.
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  const Pose A = test::orbitPose(0.3), B = test::orbitPose(0.34);
+  FusionParams params;
+  DepthPyramid pa, pb;
+  buildPyramid(scene.render(K, A), params, pa);
+  buildPyramid(scene.render(K, B), params, pb);
+  PointMap MV, MN;
+  worldMaps(pa, A, MV, MN);
+  const ModelView model{&MV, &MN, PinholeF::from(K), A};
+  // One thread: TBB's reduction adds the rows' double totals in an order
+  // that depends on work stealing, which alone can change the last bits.
+  tbb::task_arena one_thread(1);
+  for (int stride : {1, 2}) {
+    PointToPlaneSums fast, plain;
+    one_thread.execute([&] {
+      fast = pointToPlaneSums(pb.vertices[0], pb.normals[0], stride, model, A, 0.03f, 0.866f,
+                              0.002f, true);
+      plain = pointToPlaneSums(pb.vertices[0], pb.normals[0], stride, model, A, 0.03f, 0.866f,
+                               0.002f, false);
+    });
+    EXPECT_EQ(std::memcmp(fast.ata, plain.ata, sizeof(plain.ata)), 0) << "stride " << stride;
+    EXPECT_EQ(std::memcmp(fast.atb, plain.atb, sizeof(plain.atb)), 0) << "stride " << stride;
+    EXPECT_EQ(std::memcmp(&fast.err, &plain.err, sizeof(plain.err)), 0);
+    EXPECT_EQ(fast.count, plain.count);
+    EXPECT_EQ(fast.valid, plain.valid);
+    EXPECT_GT(plain.count, 1000);
+    EXPECT_LT(plain.count, plain.valid) << "the motion must leave some points rejected";
+    EXPECT_GT(plain.ata[0], 0.0);
+  }
 }
 
 struct Motion {
