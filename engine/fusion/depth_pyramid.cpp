@@ -26,7 +26,8 @@ int depthToMetres(const DepthImage& raw, DepthMap& out) {
   return valid;
 }
 
-void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth) {
+void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth,
+                      bool near_side_only) {
   out.resize(in.width, in.height);
   const int W = in.width, H = in.height;
   if (!(jump_per_m > 0)) {
@@ -49,19 +50,46 @@ void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float
         const auto at = [&](int uu, int vv) {
           return uu >= 0 && vv >= 0 && uu < W && vv < H ? in.row(vv)[uu] : 0.0f;
         };
-        // Per axis: 0 no jump, 1 kept by the far side's line, -1 dropped.
+        // d continued by its own surface on side s of an axis: two pixels
+        // there, no jump, on one line with d.
+        const auto line = [&](int du, int dv, int s) {
+          const float c1 = at(u + s * du, v + s * dv), c2 = at(u + 2 * s * du, v + 2 * s * dv);
+          if (!(c1 > 0) || !(c2 > 0) || jumps(c1)) return false;
+          return std::fabs(d - (2.0f * c1 - c2)) <= tol;
+        };
+        // Per axis: 0 no jump, 1 kept by the far side's line, -1 dropped,
+        // 2 (near_side_only) a jump to a farther pixel on both sides.
         const auto axis = [&](int du, int dv) {
           const float a = at(u - du, v - dv), b = at(u + du, v + dv);
           const bool ja = jumps(a), jb = jumps(b);
           if (!ja && !jb) return 0;
-          if ((ja && jb) || !(tol > 0)) return -1;
-          // The side away from the jump: two pixels, no jump, on one line with d.
-          const int s = ja ? 1 : -1;
-          const float c1 = at(u + s * du, v + s * dv), c2 = at(u + 2 * s * du, v + 2 * s * dv);
-          if (!(c1 > 0) || !(c2 > 0) || jumps(c1)) return -1;
-          return std::fabs(d - (2.0f * c1 - c2)) <= tol ? 1 : -1;
+          if (!(tol > 0)) return -1;
+          if (near_side_only) {
+            // The far side of a step is no measurement of the surface behind
+            // it alone: a ray a pixel off the rim (lateral blur) measures the
+            // background along a line of sight that passes through the
+            // occluder, and fusing it carves the occluder's rim. A mix lies
+            // behind the near surface too.
+            if ((ja && a < d) || (jb && b < d)) return -1;
+            // The rim's outermost pixel, background on both sides (the top
+            // of a crown whose neighbours' rays missed it): judged on the
+            // other axis.
+            if (ja && jb) return 2;
+          } else if (ja && jb) {
+            return -1;
+          }
+          return line(du, dv, ja ? 1 : -1) ? 1 : -1;
         };
-        if (axis(1, 0) < 0 || axis(0, 1) < 0) o[u] = 0.0f;
+        const int ax = axis(1, 0), ay = axis(0, 1);
+        if (ax < 0 || ay < 0) {
+          o[u] = 0.0f;
+        } else if (ax == 2 || ay == 2) {
+          // Nearer than the pixels across its jumps: kept only when its own
+          // surface continues it along the other axis.
+          const int du = ax == 2 ? 0 : 1, dv = ax == 2 ? 1 : 0;
+          const int other = ax == 2 ? ay : ax;
+          if (!(other == 1 || (other == 0 && (line(du, dv, 1) || line(du, dv, -1))))) o[u] = 0.0f;
+        }
       }
     }
   });

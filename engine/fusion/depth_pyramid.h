@@ -28,10 +28,18 @@ int depthToMetres(const DepthImage& raw, DepthMap& out);
 /// sides of the step. 1 (tolerance = the jump threshold) lowered the
 /// ground-truth-pose floor's truth-to-reconstruction max but raised the
 /// tracked bust's ATE 1.13 -> 1.41 mm (docs/fusion.md, "Where the max error
-/// comes from", 5.), so it is not the default.
+/// comes from", 5.), so it is not the default on its own.
+/// With `near_side_only` (and keep_smooth > 0; the pipeline's default,
+/// FilterParams::edge_keep_near) only the near side of a step is kept: a
+/// pixel with a jump to a NEARER neighbour (the far side, whose ray may have
+/// passed the occluder's rim, or a mix) is dropped; one whose jumps all go to
+/// farther neighbours is kept when its own surface continues it by the line
+/// test on one side, and also when it has a farther neighbour on both sides
+/// of one axis (the rim's outermost pixel, whose neighbours' rays missed
+/// the occluder) provided the other axis's line test holds.
 /// `out` may not alias `in`. jump_per_m <= 0 copies.
-void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out,
-                      float keep_smooth = 0.0f);
+void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth = 0.0f,
+                      bool near_side_only = false);
 
 /// Edge-preserving bilateral filter (Tomasi & Manduchi 1998). Missing pixels
 /// stay missing and do not contribute; neighbours farther than 3 sigma_depth

@@ -28,7 +28,8 @@ nlohmann::json FusionParams::toJson() const {
   j["filter"] = {{"radius_px", filter.radius_px},
                  {"sigma_space_px", filter.sigma_space_px},
                  {"sigma_depth_m", filter.sigma_depth_m},
-                 {"edge_jump_per_m", filter.edge_jump_per_m}};
+                 {"edge_jump_per_m", filter.edge_jump_per_m},
+                 {"edge_keep_near", filter.edge_keep_near}};
   j["icp"] = {{"levels", icp.levels},
               {"iterations", {icp.iterations[0], icp.iterations[1], icp.iterations[2]}},
               {"max_distance_m", icp.max_distance_m},
@@ -100,6 +101,7 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(f, "sigma_space_px", p.filter.sigma_space_px, source, "filter");
     readField(f, "sigma_depth_m", p.filter.sigma_depth_m, source, "filter");
     readField(f, "edge_jump_per_m", p.filter.edge_jump_per_m, source, "filter");
+    readField(f, "edge_keep_near", p.filter.edge_keep_near, source, "filter");
   }
   if (j.contains("icp")) {
     const auto& c = j["icp"];
@@ -172,6 +174,8 @@ std::string FusionParams::validate() const {
     why << "filter sigmas must be finite and positive";
   else if (!(filter.edge_jump_per_m >= 0) || !std::isfinite(filter.edge_jump_per_m))
     why << "filter.edge_jump_per_m must be finite and >= 0";
+  else if (!(filter.edge_keep_near >= 0) || !std::isfinite(filter.edge_keep_near))
+    why << "filter.edge_keep_near must be finite and >= 0";
   else if (icp.levels < 1 || icp.levels > 3)
     why << "icp.levels " << icp.levels << " must be 1, 2 or 3";
   else if (icp.iterations[0] < 0 || icp.iterations[1] < 0 || icp.iterations[2] < 0 ||

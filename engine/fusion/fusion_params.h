@@ -35,6 +35,17 @@ struct FilterParams {
   /// (0.02: 2 cm at 1 m) are dropped before filtering and integration
   /// (flying pixels; removeDepthEdges). 0 keeps them.
   double edge_jump_per_m = 0.02;
+  /// Keeps the near side of such a step (removeDepthEdges' keep_smooth with
+  /// near_side_only): a pixel nearer than the neighbour across the step whose
+  /// two pixels on the other side predict it linearly within this times the
+  /// jump threshold, the occluder's clean rim (a crown against the far wall).
+  /// The far side and mixed pixels are still dropped. 0 (the default): both
+  /// sides dropped. 1 fuses the crowns (ground-truth-pose floor max
+  /// demosthenes 13.2 -> 5.7 mm, mean and RMS lower on all six subjects) but
+  /// also meshes the mannequin's chin underside, which visible.ply does not
+  /// count as seen (its max 6.8 -> 12.0 mm), and the tracked max-planck got
+  /// slightly worse: docs/fusion.md, "Max error (session 5)".
+  double edge_keep_near = 0.0;
 };
 
 /// Projective point-to-plane ICP, frame to model (Newcombe et al. 2011, sec. 3.5).

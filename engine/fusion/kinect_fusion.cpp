@@ -114,7 +114,9 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
   depthToMetres(depth, unfiltered_);
-  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_);
+  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
+                   static_cast<float>(params_.filter.edge_keep_near),
+                   params_.filter.edge_keep_near > 0);
   bilateralFilter(raw_, params_.filter, pyramid_.depth[0]);
   pyramid_.build(intrinsics_, params_.icp.levels, static_cast<float>(params_.filter.sigma_depth_m));
   out.timings.filter_ms = msSince(t0);
@@ -260,7 +262,9 @@ FrameResult KinectFusion::fuseFrameAtPose(const DepthImage& depth, const Pose& T
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
   depthToMetres(depth, unfiltered_);
-  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_);
+  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
+                   static_cast<float>(params_.filter.edge_keep_near),
+                   params_.filter.edge_keep_near > 0);
   out.timings.filter_ms = msSince(t0);
   t0 = Clock::now();
   volume_.integrate(raw_, camera_, T_world_camera);

@@ -106,5 +106,72 @@ TEST(DepthPyramid, DepthEdgesDropMixedPixelsAndKeepCleanOnes) {
   EXPECT_EQ(kept(100, 20), 0.0f);
 }
 
+// The same edge with near_side_only: the board's rim (the near side, which
+// continues its own surface) is kept; the wall's pixels beside the step (the
+// far side, whose ray may have passed the board's rim) and the mix are
+// dropped, and so is a far-side pixel that continues the wall's line.
+TEST(DepthPyramid, NearSideOnlyKeepsTheOccludersRimAndDropsTheFarSide) {
+  DepthMap in;
+  in.resize(400, 100);
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u)
+      in(u, v) = u < 200 ? 1.0f + 0.001f * u : 1.5f;
+  in(200, 50) = 1.25f;  // a mix of the board and the wall
+  in(150, 30) = 1.12f;  // a spike on the board
+  DepthMap near, both;
+  removeDepthEdges(in, 0.02f, near, 1.0f, true);
+  removeDepthEdges(in, 0.02f, both, 1.0f, false);
+  for (int v = 1; v < in.height - 1; ++v) {
+    if (v >= 49 && v <= 51) continue;
+    EXPECT_EQ(near(199, v), in(199, v)) << v;  // the board's rim
+    EXPECT_EQ(near(200, v), 0.0f) << v;        // the wall beside it
+    EXPECT_EQ(both(200, v), in(200, v)) << v;  // kept by the two-sided rule
+  }
+  EXPECT_EQ(near(200, 50), 0.0f);  // the mix
+  EXPECT_EQ(near(150, 30), 0.0f);  // the spike: a jump on both sides
+  // A step seen the other way round (the wall on the left): the rim is the
+  // board's first column.
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u)
+      in(u, v) = u < 200 ? 1.5f : 1.0f + 0.001f * (400 - u);
+  removeDepthEdges(in, 0.02f, near, 1.0f, true);
+  EXPECT_EQ(near(200, 20), in(200, 20));
+  EXPECT_EQ(near(199, 20), 0.0f);
+  // keep_smooth 0 drops both sides whatever near_side_only says.
+  removeDepthEdges(in, 0.02f, near, 0.0f, true);
+  EXPECT_EQ(near(200, 20), 0.0f);
+}
+
+// The top of a crown against the far wall: a surface at 1.0 m rising 5 mm a
+// row towards its rim at v = 50, above it the wall at 3 m; in the rim's row
+// the pixels beside (100, 50) missed the crown (lateral blur) and read the
+// wall. That rim pixel, background on both sides along u, is kept with
+// near_side_only because the crown continues it along v; a mix in the same
+// place (between crown and wall) and a pixel with nothing below it are not.
+TEST(DepthPyramid, NearSideOnlyKeepsACrownsOutermostPixel) {
+  DepthMap in;
+  in.resize(200, 100);
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u)
+      in(u, v) = v < 50 ? 3.0f : 1.0f + 0.005f * (v - 50);
+  for (int u = 0; u < in.width; ++u)
+    if (u % 2) in(u, 50) = 3.0f;  // every other rim pixel missed the crown
+  DepthMap near, both;
+  removeDepthEdges(in, 0.02f, near, 1.0f, true);
+  removeDepthEdges(in, 0.02f, both, 1.0f, false);
+  EXPECT_EQ(near(100, 50), in(100, 50));
+  EXPECT_EQ(both(100, 50), 0.0f);  // the two-sided rule: a jump on both sides
+  EXPECT_EQ(near(101, 50), 0.0f);  // the wall read through the rim: far side
+  EXPECT_EQ(near(100, 49), 0.0f);  // the wall above the rim: far side
+  EXPECT_EQ(near(100, 60), in(100, 60));
+  in(100, 50) = 1.6f;  // a mix of crown and wall instead
+  removeDepthEdges(in, 0.02f, near, 1.0f, true);
+  EXPECT_EQ(near(100, 50), 0.0f);
+  in(100, 50) = 1.0f;
+  in(100, 51) = 3.0f;  // nothing of the crown below it: an isolated return
+  removeDepthEdges(in, 0.02f, near, 1.0f, true);
+  EXPECT_EQ(near(100, 50), 0.0f);
+}
+
 }  // namespace
 }  // namespace headscan::fusion

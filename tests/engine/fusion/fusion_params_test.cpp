@@ -34,6 +34,7 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.pose.absolute_prior_scale = 0.7;
   p.pose.absolute_prior_tilt = true;
   p.icp.huber_delta_m = 0.004;
+  p.filter.edge_keep_near = 0.5;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
   EXPECT_TRUE(q.volume.origin_m.isApprox(p.volume.origin_m));
@@ -70,6 +71,12 @@ TEST(FusionParams, BadFieldsNameTheField) {
   }
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"icp_weight", 0}, {"hardware_weight", 0}}}}, "m"),
                InputError);
+  try {
+    FusionParams::fromJson({{"filter", {{"edge_keep_near", -1}}}}, "m");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("filter.edge_keep_near"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // the default measured-only meshing); what that meshing leaves out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 #include <vector>
@@ -246,6 +248,67 @@ TEST(TsdfMesh, MeasuredOnlyLeavesOutWhatOneFrameAloneSaw) {
   const auto nearStray = [&](const TriangleMesh& m) { return scene.verticesNearStray(m); };
   EXPECT_GT(nearStray(fuse(everyObservedVoxel())), 20);
   EXPECT_EQ(nearStray(fuse(TsdfOptions{})), 0);
+}
+
+// A head's crown against the far wall: cameras on a ring 3 cm above the top
+// of a sphere, 0.8 m away, see its top at 88 degrees, within the outermost
+// pixel of its silhouette, whose neighbour across the step is the wall. Dropping both
+// sides of every step (edge_keep_near 0, the default) leaves the top unfused
+// and unmeshed; the near-side rule (edge_keep_near 1) keeps that pixel and
+// meshes the top, and everything it meshes lies on the sphere (the wall's pixels beside
+// the rim are still dropped).
+TEST(TsdfMesh, NearSideEdgeRuleFusesTheTopSeenOnlyAtTheSilhouette) {
+  test::Scene scene;
+  const Eigen::Vector3d c(0.0, 0.0, 0.0);
+  const double r = 0.09;
+  scene.spheres.push_back({c, r});
+  for (int a = 0; a < 3; ++a)
+    for (double sgn : {-1.0, 1.0})
+      scene.planes.push_back({sgn * Eigen::Vector3d::Unit(a), 2.0});  // the room
+  const CameraIntrinsics K = test::testCamera();
+  VolumeParams vp;
+  vp.resolution = 128;
+  vp.voxel_size_m = 0.002;
+  vp.truncation_m = 0.008;
+  vp.origin_m = volumeOriginForCentre(vp, c);
+  const FilterParams defaults;
+  const auto fuse = [&](double keep_near) {
+    TsdfVolume vol(vp);
+    DepthMap metres, kept;
+    for (int k = 0; k < 36; ++k) {
+      const double phi = k * 2 * M_PI / 36;
+      // Distance and height vary a little, so that the rim pixel's ray meets
+      // the sphere at a different place in each view.
+      const double dist = 0.8 + 0.02 * std::sin(1.7 * k);
+      const Eigen::Vector3d eye(dist * std::cos(phi), dist * std::sin(phi),
+                                0.12 + 0.005 * std::cos(2.3 * k));
+      const Pose T = lookAt(eye, c, Eigen::Vector3d::UnitZ());
+      depthToMetres(scene.render(K, T), metres);
+      removeDepthEdges(metres, static_cast<float>(defaults.edge_jump_per_m), kept,
+                       static_cast<float>(keep_near), keep_near > 0);
+      vol.integrate(kept, PinholeF::from(K), T);
+    }
+    return extractMesh(vol);
+  };
+  const Eigen::Vector3d top = c + Eigen::Vector3d(0, 0, r);
+  const auto nearestToTop = [&](const TriangleMesh& m) {
+    double best = 1e9;
+    for (const Vec3f& p : m.vertices)
+      best = std::min(best, (p.cast<double>() - top).norm());
+    return best;
+  };
+  const TriangleMesh both = fuse(0.0);
+  const TriangleMesh near = fuse(1.0);
+  ASSERT_FALSE(both.vertices.empty());
+  ASSERT_FALSE(near.vertices.empty());
+  RecordProperty("top_to_mesh_both_sides_dropped_um", static_cast<int>(1e6 * nearestToTop(both)));
+  RecordProperty("top_to_mesh_near_side_kept_um", static_cast<int>(1e6 * nearestToTop(near)));
+  EXPECT_GT(nearestToTop(both), 0.006) << "the scene must leave the top to the rim pixel";
+  EXPECT_LT(nearestToTop(near), 0.003) << "both sides dropped: " << nearestToTop(both);
+  int off = 0;
+  for (const Vec3f& p : near.vertices)
+    off += std::fabs((p.cast<double>() - c).norm() - r) > 0.0015;
+  EXPECT_EQ(off, 0);
 }
 
 }  // namespace
