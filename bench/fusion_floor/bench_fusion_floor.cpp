@@ -2,7 +2,8 @@
 //
 //   bench_fusion_floor --session DIR [--session DIR ...] [--frames N]
 //                      [--params JSON] [--tsdf JSON] [--worst FRACTION] [--clusters N]
-//                      [--support-cut M] [--csv DIR]
+//                      [--support-cut M] [--edge-keep K [--edge-near]] [--explain]
+//                      [--csv DIR]
 //
 // Every frame of a simulated session is fused at its ground-truth pose (what
 // `reconstruct` does with ground-truth poses, so tracking plays no part),
@@ -22,7 +23,13 @@
 // --params: FusionParams fields (the session JSON's form) over the defaults;
 // --tsdf: TsdfOptions fields over theirs, e.g. '{"mesh_min_weight": 2}'.
 // --edge-keep K: removeDepthEdges' keep_smooth (0: both sides of every step
-// dropped; default: the pipeline's).
+// dropped; default: the pipeline's, FusionParams::filter.edge_keep_near);
+// --edge-near with it: near_side_only. Each worst sample also counts the
+// frames whose pixel the edge filter kept ("kept", of "seen"); --explain
+// prints the worst sample frame by frame (its pixel's and the 4 neighbours'
+// depth against the point's, kept or not). The volume is placed as
+// reconstructSession places it (from the first hardware pose), so the floor
+// is bench_fusion's ground-truth row.
 // Load-independent figures except the CPU ms/frame of integration.
 
 #include <algorithm>
@@ -42,6 +49,7 @@
 #include "engine/compare/sampling.h"
 #include "engine/core/error.h"
 #include "engine/fusion/depth_pyramid.h"
+#include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/kinect_fusion.h"
 #include "engine/fusion/reconstruction.h"
 #include "engine/fusion/tsdf_volume.h"
@@ -75,6 +83,7 @@ struct Worst {
   Vec3d truth = Vec3d::Zero();   // the truth point it concerns (closest truth point or itself)
   Vec3d normal = Vec3d::Zero();  // truth's face normal there
   int seen = 0;                  // frames whose depth lies within 1 cm of the truth point
+  int kept = 0;                  // of those, frames whose pixel the edge filter kept
   int dropped = 0;               // frames where the point projects onto a pixel without depth
   int occluded = 0;              // frames whose depth lies > 1 cm in front of it
   double min_inc_deg = NAN, med_inc_deg = NAN;
@@ -148,6 +157,8 @@ struct Options {
   fusion::TsdfOptions tsdf;
   double support_cut_m = 0.005;  // the metric's own; < 0: off
   double edge_keep = -1;         // removeDepthEdges' keep_smooth; < 0: its default
+  bool explain = false;          // the worst sample frame by frame
+  bool edge_near = false;        // removeDepthEdges' near_side_only
 };
 
 fusion::TsdfOptions tsdfOptions(const std::string& text) {
@@ -169,15 +180,37 @@ void diagnose(const Session& s, const Options& opt) {
   fusion::FusionParams params;
   if (!opt.params_json.empty())
     params = fusion::FusionParams::fromJson(nlohmann::json::parse(opt.params_json), "--params");
-  const auto first = s.groundTruthPose(s.frame(0).index);
-  if (!first) throw InputError(s.directory(), "no ground-truth pose for the first frame");
-  params = fusion::placeVolume(s, params, *first);
+  const auto first_gt = s.groundTruthPose(s.frame(0).index);
+  if (!first_gt) throw InputError(s.directory(), "no ground-truth pose for the first frame");
+  // The volume is placed as reconstructSession places it, from the first
+  // hardware pose (the table's height is found in the first frame seen from
+  // it), so this floor and bench_fusion's ground-truth row fuse into the
+  // same grid: placed from the ground-truth pose instead, the grid moved by
+  // a few millimetres and the bust's max differed (16.36 against 18.66 mm).
+  Pose first = *first_gt;
+  {
+    fusion::HardwarePoseOptions hw_opts;
+    hw_opts.use_odometry = hw_opts.use_imu = params.pose.use_hardware;
+    const fusion::HardwarePoseEstimator hardware(s.manifest(), s.imu(), s.odometry(), hw_opts);
+    if (auto hw = hardware.poseAt(s.frame(0).t)) first = *hw;
+  }
+  params = fusion::placeVolume(s, params, first);
+  std::printf("volume origin (%.4f, %.4f, %.4f) m\n", params.volume.origin_m.x(),
+              params.volume.origin_m.y(), params.volume.origin_m.z());
   // What KinectFusion::fuseFrameAtPose does, on a volume whose TsdfOptions
   // the command line sets.
   fusion::TsdfVolume volume(params.volume, opt.tsdf);
   const fusion::PinholeF cam = fusion::PinholeF::from(s.manifest().intrinsics);
   fusion::DepthMap metres, kept;
   const int frames = opt.frames > 0 ? std::min(opt.frames, s.frameCount()) : s.frameCount();
+  // The pipeline's edge filter (FusionParams::filter), or --edge-keep / --edge-near's.
+  const float edge_keep =
+      static_cast<float>(opt.edge_keep >= 0 ? opt.edge_keep : params.filter.edge_keep_near);
+  const bool near_only = opt.edge_keep >= 0 ? opt.edge_near : params.filter.edge_keep_near > 0;
+  const auto edgeFilter = [&](const fusion::DepthMap& in, fusion::DepthMap& out) {
+    fusion::removeDepthEdges(in, static_cast<float>(params.filter.edge_jump_per_m), out, edge_keep,
+                             near_only);
+  };
   std::vector<double> cpu;
   std::vector<DepthImage> depth(static_cast<std::size_t>(frames));
   std::vector<Pose> pose(static_cast<std::size_t>(frames), Pose::Identity());
@@ -194,11 +227,7 @@ void diagnose(const Session& s, const Options& opt) {
       continue;
     const double c0 = cpuMs();
     fusion::depthToMetres(depth[i], metres);
-    if (opt.edge_keep >= 0)
-      fusion::removeDepthEdges(metres, static_cast<float>(params.filter.edge_jump_per_m), kept,
-                               static_cast<float>(opt.edge_keep));
-    else
-      fusion::removeDepthEdges(metres, static_cast<float>(params.filter.edge_jump_per_m), kept);
+    edgeFilter(metres, kept);
     volume.integrate(kept, cam, *gt);
     cpu.push_back(cpuMs() - c0);
   }
@@ -297,17 +326,41 @@ void diagnose(const Session& s, const Options& opt) {
   all.resize(std::min(all.size(), n_worst));
 
   const fusion::PinholeF K = fusion::PinholeF::from(s.manifest().intrinsics);
-  for (Worst& w : all) {
-    std::vector<double> inc;
-    double res = 0;
-    for (int i = 0; i < frames; ++i) {
-      if (!have[i]) continue;
+  // Frames outer, samples inner: each frame's edge filter runs once, so the
+  // diagnosis can tell a point the sensor measured from one the fusion kept.
+  std::vector<std::vector<double>> inc(all.size());
+  std::vector<double> res(all.size(), 0.0);
+  std::vector<std::string> explain;  // the worst sample, frame by frame
+  for (int i = 0; i < frames; ++i) {
+    if (!have[i]) continue;
+    fusion::depthToMetres(depth[i], metres);
+    edgeFilter(metres, kept);
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      Worst& w = all[k];
       const Vec3d pc = pose[i].inverse() * w.truth;
       if (pc.z() <= 0.1) continue;
       const int u = static_cast<int>(std::lround(K.fx * pc.x() / pc.z() + K.cx));
       const int v = static_cast<int>(std::lround(K.fy * pc.y() / pc.z() + K.cy));
       if (u < 0 || v < 0 || u >= K.width || v >= K.height) continue;
       const double d = depth[i].metres(u, v);
+      const Vec3d ray = (pose[i].linear() * pc).normalized();
+      const double inc_deg = std::acos(std::min(1.0, std::fabs(ray.dot(w.normal)))) * 180 / M_PI;
+      if (k == 0 && ray.dot(w.normal) < 0 && inc_deg < 80) {
+        // Every frame that faces the worst point: its pixel and the 4
+        // neighbours' depth against the point's (mm), kept or dropped.
+        char line[256];
+        const auto rel = [&](int uu, int vv) {
+          if (uu < 0 || vv < 0 || uu >= K.width || vv >= K.height) return double(NAN);
+          const double e = depth[i].metres(uu, vv);
+          return e > 0 ? 1e3 * (e - pc.z()) : double(NAN);
+        };
+        std::snprintf(line, sizeof line,
+                      "    frame %3d px (%3d, %3d) inc %4.1f  d-z %7.1f  kept %d  left %7.1f right "
+                      "%7.1f up %7.1f down %7.1f mm",
+                      i, u, v, inc_deg, rel(u, v), kept(u, v) > 0, rel(u - 1, v), rel(u + 1, v),
+                      rel(u, v - 1), rel(u, v + 1));
+        explain.emplace_back(line);
+      }
       if (!(d > 0)) {
         ++w.dropped;
         continue;
@@ -318,15 +371,18 @@ void diagnose(const Session& s, const Options& opt) {
       }
       if (d > pc.z() + 0.01) continue;
       ++w.seen;
-      const Vec3d ray = (pose[i].linear() * pc).normalized();
-      inc.push_back(std::acos(std::min(1.0, std::fabs(ray.dot(w.normal)))) * 180 / M_PI);
-      res += d - pc.z();
+      w.kept += kept(u, v) > 0;
+      inc[k].push_back(inc_deg);
+      res[k] += d - pc.z();
     }
-    if (!inc.empty()) {
-      std::sort(inc.begin(), inc.end());
-      w.min_inc_deg = inc.front();
-      w.med_inc_deg = inc[inc.size() / 2];
-      w.mean_residual_mm = 1e3 * res / static_cast<double>(inc.size());
+  }
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    Worst& w = all[k];
+    if (!inc[k].empty()) {
+      std::sort(inc[k].begin(), inc[k].end());
+      w.min_inc_deg = inc[k].front();
+      w.med_inc_deg = inc[k][inc[k].size() / 2];
+      w.mean_residual_mm = 1e3 * res[k] / static_cast<double>(inc[k].size());
     }
   }
 
@@ -359,7 +415,7 @@ void diagnose(const Session& s, const Options& opt) {
       all.size(), 1e3 * all.back().dist, recon_side, all.size() - recon_side, heads.size(), seen0,
       seen_few, grazing, unseen_truth);
   std::printf(
-      "  cl  n  side  max_mm  position (m)              normal            seen drop occl "
+      "  cl  n  side  max_mm  position (m)              normal            seen kept drop occl "
       "inc_min/med  resid_mm  to_subject_mm\n");
   for (int c = 0; c < std::min<int>(opt.clusters, static_cast<int>(heads.size())); ++c) {
     const Worst& w = all[heads[c]];
@@ -367,12 +423,12 @@ void diagnose(const Session& s, const Options& opt) {
     for (const Worst& x : all)
       n += x.cluster == c;
     std::printf(
-        "  %2d %3d  %s  %6.2f  (%6.3f, %6.3f, %6.3f)  (%5.2f %5.2f %5.2f)  %3d %3d %3d  "
+        "  %2d %3d  %s  %6.2f  (%6.3f, %6.3f, %6.3f)  (%5.2f %5.2f %5.2f)  %3d %3d %3d %3d  "
         "%4.0f/%4.0f  "
         "%6.2f  %6.2f\n",
         c, n, w.recon_side ? "r->t" : "t->r", 1e3 * w.dist, w.sample.x(), w.sample.y(),
-        w.sample.z(), w.normal.x(), w.normal.y(), w.normal.z(), w.seen, w.dropped, w.occluded,
-        w.min_inc_deg, w.med_inc_deg, w.mean_residual_mm, w.to_subject_mm);
+        w.sample.z(), w.normal.x(), w.normal.y(), w.normal.z(), w.seen, w.kept, w.dropped,
+        w.occluded, w.min_inc_deg, w.med_inc_deg, w.mean_residual_mm, w.to_subject_mm);
     // The fused TSDF along the truth normal through the truth point (mm, in
     // voxel steps): where its zero crossing lies against the truth (0).
     std::printf("       TSDF along n (mm at -8..+8 mm):");
@@ -387,18 +443,24 @@ void diagnose(const Session& s, const Options& opt) {
     }
     std::printf("\n");
   }
+  if (opt.explain) {
+    std::printf("  the worst sample, every frame that faces it within 80 degrees:\n");
+    for (const std::string& line : explain)
+      std::printf("%s\n", line.c_str());
+  }
   if (!opt.csv_dir.empty()) {
     fs::create_directories(opt.csv_dir);
     std::ofstream out(opt.csv_dir / (s.directory().filename().string() + "_worst.csv"));
-    out << "side,dist_mm,x,y,z,tx,ty,tz,nx,ny,nz,seen,dropped,occluded,inc_min_deg,inc_med_deg,"
+    out << "side,dist_mm,x,y,z,tx,ty,tz,nx,ny,nz,seen,kept,dropped,occluded,inc_min_deg,inc_med_"
+           "deg,"
            "resid_mm,to_subject_mm,cluster\n";
     for (const Worst& w : all)
       out << (w.recon_side ? "r2t" : "t2r") << "," << 1e3 * w.dist << "," << w.sample.x() << ","
           << w.sample.y() << "," << w.sample.z() << "," << w.truth.x() << "," << w.truth.y() << ","
           << w.truth.z() << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
-          << w.seen << "," << w.dropped << "," << w.occluded << "," << w.min_inc_deg << ","
-          << w.med_inc_deg << "," << w.mean_residual_mm << "," << w.to_subject_mm << ","
-          << w.cluster << "\n";
+          << w.seen << "," << w.kept << "," << w.dropped << "," << w.occluded << ","
+          << w.min_inc_deg << "," << w.med_inc_deg << "," << w.mean_residual_mm << ","
+          << w.to_subject_mm << "," << w.cluster << "\n";
     writeMesh(opt.csv_dir / (s.directory().filename().string() + "_near.ply"), near);
     for (int c = 0; c < std::min<int>(opt.clusters, static_cast<int>(heads.size())); ++c)
       writeSlice(
@@ -433,6 +495,10 @@ int main(int argc, char** argv) {
       opt.support_cut_m = std::atof(argv[++i]);
     } else if (a == "--edge-keep" && more) {
       opt.edge_keep = std::atof(argv[++i]);
+    } else if (a == "--edge-near") {
+      opt.edge_near = true;
+    } else if (a == "--explain") {
+      opt.explain = true;
     } else if (a == "--tsdf" && more) {
       opt.tsdf = tsdfOptions(argv[++i]);
     } else if (a == "--csv" && more) {
@@ -441,7 +507,7 @@ int main(int argc, char** argv) {
       std::cerr
           << "usage: bench_fusion_floor --session DIR [--session DIR ...] [--frames N] "
              "[--params JSON] [--tsdf JSON] [--edge-keep K] [--support-cut M] [--worst FRACTION] "
-             "[--clusters N] [--csv DIR]\n";
+             "[--clusters N] [--explain] [--csv DIR]\n";
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
