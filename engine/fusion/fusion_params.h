@@ -42,7 +42,7 @@ struct FilterParams {
   /// The far side and mixed pixels are still dropped. 0 (the default): both
   /// sides dropped. 1 fuses the crowns (ground-truth-pose floor max
   /// demosthenes 13.2 -> 5.7 mm, mean and RMS lower on all six subjects) but
-  /// also meshes the mannequin's chin underside, which visible.ply does not
+  /// also meshes an underside on the mannequin that visible.ply does not
   /// count as seen (its max 6.8 -> 12.0 mm), and the tracked max-planck got
   /// slightly worse: docs/fusion.md, "Max error (session 5)".
   double edge_keep_near = 0.0;
