@@ -42,6 +42,19 @@ class DeviceRobotWizardTest : public QObject {
   Log log_;
   std::unique_ptr<StudioSettings> settings_;
 
+  // The robot-loop wizard on this test's document, its replay stepped by
+  // the test itself (replay speed 0).
+  std::unique_ptr<QWizard> robotLoopWizard() {
+    std::unique_ptr<QWizard> w(
+        createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
+    if (auto* r = qobject_cast<RobotLoopWizard*>(w.get())) r->settings().replay_speed = 0;
+    return w;
+  }
+  // Puts the English translation back when it goes out of scope.
+  struct EnglishAfterwards {
+    ~EnglishAfterwards() { installLanguage(QStringLiteral("en")); }
+  };
+
  private slots:
   void initTestCase() {
     settings_ = std::make_unique<StudioSettings>(
@@ -171,9 +184,7 @@ class DeviceRobotWizardTest : public QObject {
     const QString en = usbFailureText(usb::UsbScanFailure::NoUsbVisible);
     QVERIFY(en.contains(QStringLiteral("/dev/bus/usb")));
     QVERIFY(usbFailureText(usb::UsbScanFailure::None).isEmpty());
-    struct English {  // back to English however the test ends
-      ~English() { installLanguage(QStringLiteral("en")); }
-    } english;
+    const EnglishAfterwards english;  // however the test ends
     for (const QString& code : {QStringLiteral("fr"), QStringLiteral("zh_CN")}) {
       QVERIFY(installLanguage(code));
       const QString t = usbFailureText(usb::UsbScanFailure::NoUsbVisible);
@@ -236,11 +247,9 @@ class DeviceRobotWizardTest : public QObject {
   }
 
   void robotLoopClosesAfterOneTurn() {
-    std::unique_ptr<QWizard> base(
-        createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
+    std::unique_ptr<QWizard> base = robotLoopWizard();
     auto* w = qobject_cast<RobotLoopWizard*>(base.get());
     QVERIFY(w);
-    w->settings().replay_speed = 0;  // the test steps the replay itself
     w->resize(1280, 800);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
@@ -373,13 +382,10 @@ class DeviceRobotWizardTest : public QObject {
   void robotLoopInFrench() {
     // The running and closed pages in French: decimal commas, the same period.
     QVERIFY(installLanguage(QStringLiteral("fr")));
-    struct English {
-      ~English() { installLanguage(QStringLiteral("en")); }
-    } english;
-    std::unique_ptr<QWizard> base(
-        createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
+    const EnglishAfterwards english;
+    std::unique_ptr<QWizard> base = robotLoopWizard();
     auto* w = qobject_cast<RobotLoopWizard*>(base.get());
-    w->settings().replay_speed = 0;
+    QVERIFY(w);
     w->resize(1280, 800);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
@@ -412,14 +418,10 @@ class DeviceRobotWizardTest : public QObject {
     // A line a wizard logged is written again in a language chosen later,
     // with that language's decimals, even once the wizard is closed.
     QVERIFY(installLanguage(QStringLiteral("en")));
-    struct English {
-      ~English() { installLanguage(QStringLiteral("en")); }
-    } english;
-    std::unique_ptr<QWizard> base(
-        createWizard(QStringLiteral("robot-loop"), {&doc_, settings_.get(), &log_}, nullptr));
+    const EnglishAfterwards english;
+    std::unique_ptr<QWizard> base = robotLoopWizard();
     auto* w = qobject_cast<RobotLoopWizard*>(base.get());
     QVERIFY(w);
-    w->settings().replay_speed = 0;
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
     w->next();
@@ -455,9 +457,7 @@ class DeviceRobotWizardTest : public QObject {
 
   void screenshotsInFrenchAndChinese() {
     // The device check's two pages, the tests finished (not still running).
-    struct English {
-      ~English() { installLanguage(QStringLiteral("en")); }
-    } english;
+    const EnglishAfterwards english;  // however the test ends
     for (const QString& code : {QStringLiteral("fr"), QStringLiteral("zh_CN")}) {
       QVERIFY(installLanguage(code));
       std::unique_ptr<QWizard> base(

@@ -10,6 +10,23 @@
 namespace headscan::fusion {
 namespace {
 
+// A w x h depth map (metres) with depth f(u, v).
+template <class F>
+DepthMap filledDepth(int w, int h, F f) {
+  DepthMap d;
+  d.resize(w, h);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u)
+      d(u, v) = f(u, v);
+  return d;
+}
+
+// An occlusion edge: a board at 1.0 m (u < 200, its depth growing 1 mm a
+// column) before a wall at 1.5 m.
+DepthMap boardBeforeWall() {
+  return filledDepth(400, 100, [](int u, int) { return u < 200 ? 1.0f + 0.001f * u : 1.5f; });
+}
+
 TEST(DepthPyramid, BilateralFilterSmoothsNoiseAndKeepsEdges) {
   // Two planes, 1.0 and 1.3 m, split at u = 256, with 3 mm noise.
   DepthMap in;
@@ -112,11 +129,7 @@ TEST(DepthPyramid, DepthOutsideTheCameraRangeIsDropped) {
 // keep_smooth 0 (the default); with 1 the clean pixels on both sides, which
 // continue their own surfaces, are kept and the mixed one is still dropped.
 TEST(DepthPyramid, DepthEdgesDropMixedPixelsAndKeepCleanOnes) {
-  DepthMap in;
-  in.resize(400, 100);
-  for (int v = 0; v < in.height; ++v)
-    for (int u = 0; u < in.width; ++u)
-      in(u, v) = u < 200 ? 1.0f + 0.001f * u : 1.5f;
+  DepthMap in = boardBeforeWall();
   in(200, 50) = 1.25f;  // a mix of the board and the wall
   DepthMap both, kept;
   removeDepthEdges(in, 0.02f, both);  // the default: keep_smooth 0
@@ -142,11 +155,7 @@ TEST(DepthPyramid, DepthEdgesDropMixedPixelsAndKeepCleanOnes) {
 // far side, whose ray may have passed the board's rim) and the mix are
 // dropped, and so is a far-side pixel that continues the wall's line.
 TEST(DepthPyramid, NearSideOnlyKeepsTheOccludersRimAndDropsTheFarSide) {
-  DepthMap in;
-  in.resize(400, 100);
-  for (int v = 0; v < in.height; ++v)
-    for (int u = 0; u < in.width; ++u)
-      in(u, v) = u < 200 ? 1.0f + 0.001f * u : 1.5f;
+  DepthMap in = boardBeforeWall();
   in(200, 50) = 1.25f;  // a mix of the board and the wall
   in(150, 30) = 1.12f;  // a spike on the board
   DepthMap near, both;
@@ -162,9 +171,7 @@ TEST(DepthPyramid, NearSideOnlyKeepsTheOccludersRimAndDropsTheFarSide) {
   EXPECT_EQ(near(150, 30), 0.0f);  // the spike: a jump on both sides
   // A step seen the other way round (the wall on the left): the rim is the
   // board's first column.
-  for (int v = 0; v < in.height; ++v)
-    for (int u = 0; u < in.width; ++u)
-      in(u, v) = u < 200 ? 1.5f : 1.0f + 0.001f * (400 - u);
+  in = filledDepth(400, 100, [](int u, int) { return u < 200 ? 1.5f : 1.0f + 0.001f * (400 - u); });
   removeDepthEdges(in, 0.02f, near, 1.0f, true);
   EXPECT_EQ(near(200, 20), in(200, 20));
   EXPECT_EQ(near(199, 20), 0.0f);
@@ -180,11 +187,8 @@ TEST(DepthPyramid, NearSideOnlyKeepsTheOccludersRimAndDropsTheFarSide) {
 // near_side_only because the crown continues it along v; a mix in the same
 // place (between crown and wall) and a pixel with nothing below it are not.
 TEST(DepthPyramid, NearSideOnlyKeepsACrownsOutermostPixel) {
-  DepthMap in;
-  in.resize(200, 100);
-  for (int v = 0; v < in.height; ++v)
-    for (int u = 0; u < in.width; ++u)
-      in(u, v) = v < 50 ? 3.0f : 1.0f + 0.005f * (v - 50);
+  DepthMap in =
+      filledDepth(200, 100, [](int, int v) { return v < 50 ? 3.0f : 1.0f + 0.005f * (v - 50); });
   for (int u = 0; u < in.width; ++u)
     if (u % 2) in(u, 50) = 3.0f;  // every other rim pixel missed the crown
   DepthMap near, both;

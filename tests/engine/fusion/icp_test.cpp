@@ -33,19 +33,31 @@ void buildPyramid(const DepthImage& img, const FusionParams& params, DepthPyrami
   pyr.build(img.intrinsics, params.icp.levels, static_cast<float>(params.filter.sigma_depth_m));
 }
 
+// Two frames of the tabletop rendered from A and B, and the model seen
+// from A (its vertex and normal maps in the world).
+struct TwoFrames {
+  DepthPyramid pa, pb;
+  PointMap MV, MN;
+  ModelView model;
+  TwoFrames(const CameraIntrinsics& K, const Pose& A, const Pose& B, const FusionParams& params) {
+    const test::Scene scene = test::tabletop();
+    buildPyramid(scene.render(K, A), params, pa);
+    buildPyramid(scene.render(K, B), params, pb);
+    worldMaps(pa, A, MV, MN);
+    model = ModelView{&MV, &MN, PinholeF::from(K), A};
+  }
+  TwoFrames(const TwoFrames&) = delete;  // the model points into this object
+  TwoFrames& operator=(const TwoFrames&) = delete;
+};
+
 TEST(IcpSums, VectorisedRowSumsGiveTheSameBitsAsTheScalarLoop) {
   // A frame moved against the model (some points rejected, some weighted
   // by Huber): every sum, count and the error the same bits either way.
-  const test::Scene scene = test::tabletop();
   const CameraIntrinsics K = test::testCamera();
   const Pose A = test::orbitPose(0.3), B = test::orbitPose(0.34);
-  FusionParams params;
-  DepthPyramid pa, pb;
-  buildPyramid(scene.render(K, A), params, pa);
-  buildPyramid(scene.render(K, B), params, pb);
-  PointMap MV, MN;
-  worldMaps(pa, A, MV, MN);
-  const ModelView model{&MV, &MN, PinholeF::from(K), A};
+  const TwoFrames f(K, A, B, FusionParams{});
+  const DepthPyramid& pb = f.pb;
+  const ModelView& model = f.model;
   // One thread: TBB's reduction adds the rows' double totals in an order
   // that depends on work stealing, which alone can change the last bits.
   tbb::task_arena one_thread(1);
@@ -77,7 +89,6 @@ struct Motion {
 class IcpMotion : public ::testing::TestWithParam<Motion> {};
 
 TEST_P(IcpMotion, RecoversKnownMotionWithinHalfMillimetreAndTenthDegree) {
-  const test::Scene scene = test::tabletop();
   const CameraIntrinsics K = test::testCamera();
   const Pose A = test::orbitPose(0.3);
   const Motion m = GetParam();
@@ -90,14 +101,9 @@ TEST_P(IcpMotion, RecoversKnownMotionWithinHalfMillimetreAndTenthDegree) {
   params.icp.iterations[0] = 10;
   params.icp.iterations[1] = 10;
   params.icp.iterations[2] = 10;
-  DepthPyramid pa, pb;
-  buildPyramid(scene.render(K, A), params, pa);
-  buildPyramid(scene.render(K, B), params, pb);
-  PointMap MV, MN;
-  worldMaps(pa, A, MV, MN);
-  const ModelView model{&MV, &MN, PinholeF::from(K), A};
+  const TwoFrames f(K, A, B, params);
 
-  const IcpResult r = alignFrameToModel(pb, model, A, params.icp);
+  const IcpResult r = alignFrameToModel(f.pb, f.model, A, params.icp);
   ASSERT_TRUE(r.solved);
   EXPECT_LT(translationDistanceBetween(r.pose, B), 0.0005)
       << "started " << translationDistanceBetween(A, B) * 1000 << " mm away";

@@ -18,6 +18,16 @@ namespace {
 
 // `count` cameras 0.5 m from `c` looking at it, their directions spread
 // over the whole sphere (a Fibonacci spiral), so every part is seen.
+// 128 voxels of 2 mm (truncation 8 mm) centred on `c`: room for a head.
+VolumeParams headVolume(const Eigen::Vector3d& c) {
+  VolumeParams vp;
+  vp.resolution = 128;
+  vp.voxel_size_m = 0.002;
+  vp.truncation_m = 0.008;
+  vp.origin_m = volumeOriginForCentre(vp, c);
+  return vp;
+}
+
 std::vector<Pose> viewsFromAllRound(const Eigen::Vector3d& c, int count) {
   std::vector<Pose> views;
   for (int k = 0; k < count; ++k) {
@@ -38,11 +48,7 @@ TEST(TsdfMesh, FusedSphereIsClosedWithTheRightArea) {
   const double r = 0.08;
   scene.spheres.push_back({c, r});
   const CameraIntrinsics K = test::testCamera();
-  VolumeParams vp;
-  vp.resolution = 128;
-  vp.voxel_size_m = 0.002;
-  vp.truncation_m = 0.008;
-  vp.origin_m = volumeOriginForCentre(vp, c);
+  const VolumeParams vp = headVolume(c);
   TsdfVolume vol(vp);
   DepthMap d;
   for (const Pose& T : viewsFromAllRound(c, 40)) {
@@ -175,11 +181,7 @@ TEST(TsdfMesh, MeasuredOnlyLeavesOutTheCarvedUnderside) {
   // The chest below the chin: what the rays passing under it meet.
   scene.planes.push_back({Eigen::Vector3d::UnitZ(), -0.1});
   const CameraIntrinsics K = test::testCamera();
-  VolumeParams vp;
-  vp.resolution = 128;
-  vp.voxel_size_m = 0.002;
-  vp.truncation_m = 0.008;
-  vp.origin_m = volumeOriginForCentre(vp, c);
+  const VolumeParams vp = headVolume(c);
   const double elevation = 35.0 * M_PI / 180.0;
   std::vector<Eigen::Vector3d> eyes;
   for (int k = 0; k < 36; ++k) {
@@ -266,11 +268,7 @@ TEST(TsdfMesh, NearSideEdgeRuleFusesTheTopSeenOnlyAtTheSilhouette) {
     for (double sgn : {-1.0, 1.0})
       scene.planes.push_back({sgn * Eigen::Vector3d::Unit(a), 2.0});  // the room
   const CameraIntrinsics K = test::testCamera();
-  VolumeParams vp;
-  vp.resolution = 128;
-  vp.voxel_size_m = 0.002;
-  vp.truncation_m = 0.008;
-  vp.origin_m = volumeOriginForCentre(vp, c);
+  const VolumeParams vp = headVolume(c);
   const FilterParams defaults;
   const auto fuse = [&](double keep_near) {
     TsdfVolume vol(vp);
