@@ -550,12 +550,7 @@ std::optional<Eigen::Quaterniond> HardwarePoseEstimator::attitudeAt(double t) co
 }
 
 double HardwarePoseEstimator::distanceAt(double t) const {
-  auto it = std::lower_bound(base_.begin(), base_.end(), t,
-                             [](const Sample& s, double x) { return s.t < x; });
-  if (it == base_.begin()) return it->distance;
-  if (it == base_.end()) return base_.back().distance;
-  const double a = it->t > (it - 1)->t ? (t - (it - 1)->t) / (it->t - (it - 1)->t) : 0.0;
-  return (it - 1)->distance + a * (it->distance - (it - 1)->distance);
+  return detail::distanceAlong(base_, t);
 }
 
 std::optional<Pose> HardwarePoseEstimator::poseAt(double t_frame) const {

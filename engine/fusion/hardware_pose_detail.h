@@ -160,6 +160,21 @@ std::size_t firstAtOrAfter(std::size_t n, const Time& t_of, double t) {
   return lo;
 }
 
+/// The floor distance travelled at time `t`, linear between encoder
+/// samples (each with `t` and `distance`, times non-decreasing), held at
+/// the first and last. @pre `samples` is not empty.
+template <class Samples>
+double distanceAlong(const Samples& samples, double t) {
+  const std::size_t hi = firstAtOrAfter(
+      samples.size(), [&](std::size_t i) { return samples[i].t; }, t);
+  if (hi == 0) return samples.front().distance;
+  if (hi == samples.size()) return samples.back().distance;
+  const auto& a = samples[hi - 1];
+  const auto& b = samples[hi];
+  const double f = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0.0;
+  return a.distance + f * (b.distance - a.distance);
+}
+
 /// The heading correction at time `t`, linear between the first `n`
 /// encoder samples' corrections (times `t_of(j)`, values `c_of(j)`), the
 /// first one before them and the last one after.

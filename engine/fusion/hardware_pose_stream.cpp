@@ -340,13 +340,7 @@ std::optional<Pose> HardwarePoseStream::poseAtMaterialised(double t_frame) const
 }
 
 double HardwarePoseStream::distanceAtMaterialised(double t) const {
-  // As HardwarePoseEstimator::distanceAt: linear between encoder samples.
-  auto it = std::lower_bound(base_.begin(), base_.end(), t,
-                             [](const Base& s, double x) { return s.t < x; });
-  if (it == base_.begin()) return it->distance;
-  if (it == base_.end()) return base_.back().distance;
-  const double a = it->t > (it - 1)->t ? (t - (it - 1)->t) / (it->t - (it - 1)->t) : 0.0;
-  return (it - 1)->distance + a * (it->distance - (it - 1)->distance);
+  return detail::distanceAlong(base_, t);
 }
 
 PoseSigma HardwarePoseStream::sigmaAtMaterialised(double t_frame) const {
