@@ -189,9 +189,8 @@ void diagnose(const Session& s, const Options& opt) {
   // a few millimetres and the bust's max differed (16.36 against 18.66 mm).
   Pose first = *first_gt;
   {
-    fusion::HardwarePoseOptions hw_opts;
-    hw_opts.use_odometry = hw_opts.use_imu = params.pose.use_hardware;
-    const fusion::HardwarePoseEstimator hardware(s.manifest(), s.imu(), s.odometry(), hw_opts);
+    const fusion::HardwarePoseEstimator hardware(s.manifest(), s.imu(), s.odometry(),
+                                                 fusion::hardwarePoseOptions(s, params));
     if (auto hw = hardware.poseAt(s.frame(0).t)) first = *hw;
   }
   params = fusion::placeVolume(s, params, first);

@@ -99,6 +99,19 @@ AxisBox volumeBox(const VolumeParams& volume) {
   return b;
 }
 
+HardwarePoseOptions hardwarePoseOptions(const Session& session, const FusionParams& params,
+                                        const Progress& progress) {
+  const SessionManifest& m = session.manifest();
+  HardwarePoseOptions hw_opts;
+  hw_opts.use_odometry = params.pose.use_hardware;
+  hw_opts.use_imu = params.pose.use_hardware;
+  if (hw_opts.use_imu && params.pose.camera_up_frames > 0 && !session.imu().empty() &&
+      !session.odometry().empty() && m.robot.is_object())
+    hw_opts.camera_up =
+        measureCameraUp(session, mountUp(m), params.pose.camera_up_frames, {}, progress);
+  return hw_opts;
+}
+
 FusionParams placeVolume(const Session& session, FusionParams params, const Pose& first_pose) {
   if (params.volume.origin_m.allFinite()) return params;
   const SessionManifest& m = session.manifest();
@@ -182,13 +195,7 @@ ReconstructionResult reconstructSession(
     throw InputError(session.directory(), "ground-truth poses asked for, the session has none");
 
   const SessionManifest& m = session.manifest();
-  HardwarePoseOptions hw_opts;
-  hw_opts.use_odometry = params.pose.use_hardware;
-  hw_opts.use_imu = params.pose.use_hardware;
-  if (hw_opts.use_imu && params.pose.camera_up_frames > 0 && !session.imu().empty() &&
-      !session.odometry().empty() && m.robot.is_object())
-    hw_opts.camera_up = measureCameraUp(session, mountUp(m), params.pose.camera_up_frames, {},
-                                        progress.sub(0.0, 0.0));
+  const HardwarePoseOptions hw_opts = hardwarePoseOptions(session, params, progress.sub(0.0, 0.0));
   const HardwarePoseEstimator hardware(m, session.imu(), session.odometry(), hw_opts);
   out.used_hardware = hardware.available();
   out.hardware_calibration = hardware.calibration();

@@ -51,6 +51,13 @@ struct ReconstructionResult {
   std::size_t volume_bytes = 0;
 };
 
+/// The hardware pose's options for a session as `reconstructSession` takes
+/// them: odometry and IMU as `params.pose.use_hardware` says, and the camera's
+/// up measured from the level support in `params.pose.camera_up_frames`
+/// frames (support_plane.h) when the session has IMU, odometry and a robot.
+HardwarePoseOptions hardwarePoseOptions(const Session& session, const FusionParams& params,
+                                        const Progress& progress = Progress());
+
 /// Places the volume when its origin is unset: simulated and recorded scans
 /// centre it on the scene's look target (manifest.scene.look_target_m) or on
 /// the sensor circle's axis at the sensor height; other sessions (TUM) on
