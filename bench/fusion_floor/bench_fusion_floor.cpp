@@ -209,7 +209,7 @@ void diagnose(const Session& s, const Options& opt) {
   const bool near_only = opt.edge_keep >= 0 ? opt.edge_near : params.filter.edge_keep_near > 0;
   const auto edgeFilter = [&](const fusion::DepthMap& in, fusion::DepthMap& out) {
     fusion::removeDepthEdges(in, static_cast<float>(params.filter.edge_jump_per_m), out, edge_keep,
-                             near_only);
+                             near_only, static_cast<float>(params.filter.edge_near_min_gap));
   };
   std::vector<double> cpu;
   std::vector<DepthImage> depth(static_cast<std::size_t>(frames));

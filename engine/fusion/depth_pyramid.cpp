@@ -38,23 +38,28 @@ int depthToMetres(const DepthImage& raw, DepthMap& out) {
 }
 
 void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth,
-                      bool near_side_only) {
+                      bool near_side_only, float near_min_gap, DepthMap* strict) {
   out.resize(in.width, in.height);
+  if (strict) strict->resize(in.width, in.height);
   const int W = in.width, H = in.height;
   if (!(jump_per_m > 0)) {
     std::copy(in.data.begin(), in.data.end(), out.data.begin());
+    if (strict) std::copy(in.data.begin(), in.data.end(), strict->data.begin());
     return;
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       const float* r = in.row(v);
       float* o = out.row(v);
+      float* so = strict ? strict->row(v) : nullptr;
       for (int u = 0; u < W; ++u) {
         const float d = r[u];
         o[u] = d;
+        if (so) so[u] = d;
         if (!(d > 0)) continue;
         const float lim = jump_per_m * d;
         const float tol = keep_smooth * lim;
+        const float gap = near_min_gap * lim;
         // A missing neighbour is no edge: holes come from grazing angles and
         // range limits, and the surface next to them is fine.
         const auto jumps = [&](float n) { return n > 0 && std::fabs(n - d) > lim; };
@@ -82,6 +87,9 @@ void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float
             // occluder, and fusing it carves the occluder's rim. A mix lies
             // behind the near surface too.
             if ((ja && a < d) || (jb && b < d)) return -1;
+            // In front of a near background a mix (uniform between the two
+            // depths) passes the line test too often to be told from the rim.
+            if ((ja && a - d < gap) || (jb && b - d < gap)) return -1;
             // The rim's outermost pixel, background on both sides (the top
             // of a crown whose neighbours' rays missed it): judged on the
             // other axis.
@@ -92,6 +100,7 @@ void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float
           return line(du, dv, ja ? 1 : -1) ? 1 : -1;
         };
         const int ax = axis(1, 0), ay = axis(0, 1);
+        if (so && (ax != 0 || ay != 0)) so[u] = 0.0f;
         if (ax < 0 || ay < 0) {
           o[u] = 0.0f;
         } else if (ax == 2 || ay == 2) {

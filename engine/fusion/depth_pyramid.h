@@ -29,7 +29,7 @@ int depthToMetres(const DepthImage& raw, DepthMap& out);
 /// ground-truth-pose floor's truth-to-reconstruction max but raised the
 /// tracked bust's ATE 1.13 -> 1.41 mm (docs/fusion.md, "Where the max error
 /// comes from", 5.), so it is not the default on its own.
-/// With `near_side_only` (and keep_smooth > 0; the pipeline's default,
+/// With `near_side_only` (and keep_smooth > 0; the pipeline's
 /// FilterParams::edge_keep_near) only the near side of a step is kept: a
 /// pixel with a jump to a NEARER neighbour (the far side, whose ray may have
 /// passed the occluder's rim, or a mix) is dropped; one whose jumps all go to
@@ -37,9 +37,20 @@ int depthToMetres(const DepthImage& raw, DepthMap& out);
 /// test on one side, and also when it has a farther neighbour on both sides
 /// of one axis (the rim's outermost pixel, whose neighbours' rays missed
 /// the occluder) provided the other axis's line test holds.
+/// With `near_min_gap` > 0 (near_side_only) a near-side pixel is kept only
+/// where every farther neighbour across its jumps lies at least near_min_gap
+/// x jump_per_m x its depth behind it: a mix of the rim and a NEAR
+/// background (the neck a few centimetres behind an overhang's edge) lies
+/// within the line test's tolerance of the rim's line in a good fraction of
+/// cases (tolerance / gap) and would be kept as the rim, while against a far
+/// background (the wall behind a crown) it hardly ever is.
 /// `out` may not alias `in`. jump_per_m <= 0 copies.
+/// `strict` (optional, may alias neither) receives in the same pass the map
+/// with both sides of every step dropped (what keep_smooth 0 gives): what
+/// tracking uses while the integration gets `out` (KinectFusion::processFrame).
 void removeDepthEdges(const DepthMap& in, float jump_per_m, DepthMap& out, float keep_smooth = 0.0f,
-                      bool near_side_only = false);
+                      bool near_side_only = false, float near_min_gap = 0.0f,
+                      DepthMap* strict = nullptr);
 
 /// Edge-preserving bilateral filter (Tomasi & Manduchi 1998). Missing pixels
 /// stay missing and do not contribute; neighbours farther than 3 sigma_depth

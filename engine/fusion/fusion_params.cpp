@@ -25,11 +25,10 @@ nlohmann::json FusionParams::toJson() const {
                  {"origin_m", origin},
                  {"truncation_m", volume.truncation_m},
                  {"max_weight", volume.max_weight}};
-  j["filter"] = {{"radius_px", filter.radius_px},
-                 {"sigma_space_px", filter.sigma_space_px},
-                 {"sigma_depth_m", filter.sigma_depth_m},
-                 {"edge_jump_per_m", filter.edge_jump_per_m},
-                 {"edge_keep_near", filter.edge_keep_near}};
+  j["filter"] = {
+      {"radius_px", filter.radius_px},           {"sigma_space_px", filter.sigma_space_px},
+      {"sigma_depth_m", filter.sigma_depth_m},   {"edge_jump_per_m", filter.edge_jump_per_m},
+      {"edge_keep_near", filter.edge_keep_near}, {"edge_near_min_gap", filter.edge_near_min_gap}};
   j["icp"] = {{"levels", icp.levels},
               {"iterations", {icp.iterations[0], icp.iterations[1], icp.iterations[2]}},
               {"max_distance_m", icp.max_distance_m},
@@ -103,6 +102,7 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(f, "sigma_depth_m", p.filter.sigma_depth_m, source, "filter");
     readField(f, "edge_jump_per_m", p.filter.edge_jump_per_m, source, "filter");
     readField(f, "edge_keep_near", p.filter.edge_keep_near, source, "filter");
+    readField(f, "edge_near_min_gap", p.filter.edge_near_min_gap, source, "filter");
   }
   if (j.contains("icp")) {
     const auto& c = j["icp"];
@@ -178,6 +178,8 @@ std::string FusionParams::validate() const {
     why << "filter.edge_jump_per_m must be finite and >= 0";
   else if (!(filter.edge_keep_near >= 0) || !std::isfinite(filter.edge_keep_near))
     why << "filter.edge_keep_near must be finite and >= 0";
+  else if (!(filter.edge_near_min_gap >= 0) || !std::isfinite(filter.edge_near_min_gap))
+    why << "filter.edge_near_min_gap must be finite and >= 0";
   else if (icp.levels < 1 || icp.levels > 3)
     why << "icp.levels " << icp.levels << " must be 1, 2 or 3";
   else if (icp.iterations[0] < 0 || icp.iterations[1] < 0 || icp.iterations[2] < 0 ||

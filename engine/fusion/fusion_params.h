@@ -39,13 +39,23 @@ struct FilterParams {
   /// near_side_only): a pixel nearer than the neighbour across the step whose
   /// two pixels on the other side predict it linearly within this times the
   /// jump threshold, the occluder's clean rim (a crown against the far wall).
-  /// The far side and mixed pixels are still dropped. 0 (the default): both
-  /// sides dropped. 1 fuses the crowns (ground-truth-pose floor max
-  /// demosthenes 13.2 -> 5.7 mm, mean and RMS lower on all six subjects) but
-  /// also meshes an underside on the mannequin that visible.ply does not
-  /// count as seen (its max 6.8 -> 12.0 mm), and the tracked max-planck got
-  /// slightly worse: docs/fusion.md, "Max error (session 5)".
+  /// The far side and mixed pixels are still dropped; the rim pixels are
+  /// integrated but not tracked (ICP and its model get the two-sided map).
+  /// 0 (the default): both sides dropped. 1 (with edge_near_min_gap 3) fuses
+  /// the crowns: the ground-truth-pose floor's mean and RMS fall on all seven
+  /// subjects and demosthenes' max 13.2 -> 5.9 mm, but with tracking the
+  /// mean rose on five of seven sessions (rims fused at a tracked pose, a
+  /// millimetre off, land beside their surface): docs/fusion.md, "Rims
+  /// (session 6)". So it stays off.
   double edge_keep_near = 0.0;
+  /// With edge_keep_near: the near side is kept only where the farther
+  /// pixels across its steps lie at least this times the jump threshold
+  /// behind it (3: 6 % of the depth, 5 cm at 0.8 m; removeDepthEdges'
+  /// near_min_gap). In front of a near background a mixed pixel passes the
+  /// line test too often to be told from the rim: with 0 the mannequin's
+  /// floor max rose 6.8 -> 12.0 mm from mixes of its overhang's edge and the
+  /// neck behind it (docs/fusion.md, "Rims (session 6)"). 0: any step.
+  double edge_near_min_gap = 3.0;
 };
 
 /// Projective point-to-plane ICP, frame to model (Newcombe et al. 2011, sec. 3.5).

@@ -128,10 +128,18 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
   depthToMetres(depth, unfiltered_);
+  // With the near-side rule the rim pixels are integrated but not tracked:
+  // a rim's grazing return lies off its surface by millimetres along the
+  // ray, which the TSDF's average absorbs and ICP's point-to-plane residual
+  // does not (ATE equal or lower on 5 of 7 sessions than with ICP fed the
+  // rims: docs/fusion.md, "Rims (session 6)").
+  const bool keep_near = params_.filter.edge_keep_near > 0;
   removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
-                   static_cast<float>(params_.filter.edge_keep_near),
-                   params_.filter.edge_keep_near > 0);
-  bilateralFilter(raw_, params_.filter, pyramid_.depth[0]);
+                   static_cast<float>(params_.filter.edge_keep_near), keep_near,
+                   static_cast<float>(params_.filter.edge_near_min_gap),
+                   keep_near ? &strict_ : nullptr);
+  const DepthMap& tracked = keep_near ? strict_ : raw_;
+  bilateralFilter(tracked, params_.filter, pyramid_.depth[0]);
   pyramid_.build(intrinsics_, params_.icp.levels, static_cast<float>(params_.filter.sigma_depth_m));
   out.timings.filter_ms = msSince(t0);
 
@@ -246,7 +254,9 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
   }
   t0 = Clock::now();
   // After a loss the frame's depth says nothing about where the model is.
-  volume_.raycast(pose, camera_, integrate ? &raw_ : nullptr, model_vertices_, model_normals_);
+  // The model where the tracked depth is, so ICP's model is what it was
+  // without the rims.
+  volume_.raycast(pose, camera_, integrate ? &tracked : nullptr, model_vertices_, model_normals_);
   out.timings.raycast_ms = msSince(t0);
   out.timings.cpu_ms = processCpuMs() - cpu0;
   model_pose_ = pose;
@@ -278,7 +288,8 @@ FrameResult KinectFusion::fuseFrameAtPose(const DepthImage& depth, const Pose& T
   depthToMetres(depth, unfiltered_);
   removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
                    static_cast<float>(params_.filter.edge_keep_near),
-                   params_.filter.edge_keep_near > 0);
+                   params_.filter.edge_keep_near > 0,
+                   static_cast<float>(params_.filter.edge_near_min_gap));
   out.timings.filter_ms = msSince(t0);
   t0 = Clock::now();
   volume_.integrate(raw_, camera_, T_world_camera);

@@ -103,6 +103,9 @@ class KinectFusion {
   TsdfVolume volume_;
   DepthMap unfiltered_;  // metres, as measured
   DepthMap raw_;         // metres, depth edges dropped: what is integrated
+  // Both sides of every depth step dropped (only with filter.edge_keep_near;
+  // raw_ is that map otherwise): what tracking sees.
+  DepthMap strict_;
   DepthPyramid pyramid_;
   PointMap model_vertices_;
   PointMap model_normals_;

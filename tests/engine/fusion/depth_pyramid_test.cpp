@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -206,6 +207,64 @@ TEST(DepthPyramid, NearSideOnlyKeepsACrownsOutermostPixel) {
   in(100, 51) = 3.0f;  // nothing of the crown below it: an isolated return
   removeDepthEdges(in, 0.02f, near, 1.0f, true);
   EXPECT_EQ(near(100, 50), 0.0f);
+}
+
+// near_min_gap: the board's rim before a NEAR background (4 cm behind: a
+// jump, but less than 3 x the 2 % threshold) is dropped, before the far wall
+// (50 cm) kept; with 0 both are kept. Why: mixes of the rim and a near
+// background (uniform between the two depths, as the simulator makes them)
+// pass the rim's line test in a good fraction of cases and would be kept as
+// the rim, before the far wall hardly ever.
+TEST(DepthPyramid, NearSideMinGapDropsRimsBeforeANearBackground) {
+  const auto scene = [](float background) {
+    return filledDepth(400, 100, [=](int u, int) { return u < 200 ? 1.0f : background; });
+  };
+  DepthMap out;
+  for (const float bg : {1.04f, 1.5f}) {
+    const DepthMap in = scene(bg);
+    removeDepthEdges(in, 0.02f, out, 1.0f, true, 0.0f);
+    EXPECT_EQ(out(199, 50), in(199, 50)) << bg;
+    removeDepthEdges(in, 0.02f, out, 1.0f, true, 3.0f);
+    EXPECT_EQ(out(199, 50), bg > 1.1f ? in(199, 50) : 0.0f) << bg;
+    EXPECT_EQ(out(100, 50), in(100, 50)) << bg;  // away from the step
+  }
+  // Mixes in the rim's column (every other row, so each has the board's rim
+  // pixel above and below it), uniform between the board and the background.
+  std::mt19937 rng(7);
+  const auto keptMixes = [&](float bg, float gap) {
+    DepthMap in = scene(bg);
+    std::uniform_real_distribution<float> mix(1.0f, bg);
+    for (int v = 2; v < in.height - 2; v += 2)
+      in(199, v) = mix(rng);
+    removeDepthEdges(in, 0.02f, out, 1.0f, true, gap);
+    int kept = 0, n = 0;
+    for (int v = 2; v < in.height - 2; v += 2, ++n)
+      kept += out(199, v) > 0 && std::fabs(out(199, v) - 1.0f) > 0.005f;  // off the board
+    return static_cast<double>(kept) / n;
+  };
+  EXPECT_GT(keptMixes(1.045f, 0.0f), 0.15);  // a near background: many mixes pass
+  EXPECT_EQ(keptMixes(1.045f, 3.0f), 0.0);
+  EXPECT_LT(keptMixes(3.0f, 3.0f), 0.05);  // the far wall: hardly any
+}
+
+// The strict map that removeDepthEdges writes in the same pass is the
+// two-sided rule's output (what tracking uses), and asking for it changes
+// nothing in `out`.
+TEST(DepthPyramid, StrictOutputIsTheTwoSidedRule) {
+  DepthMap in = boardBeforeWall();
+  in(200, 50) = 1.25f;  // a mix
+  for (int u = 0; u < in.width; u += 3)
+    in(u, 10) = 3.0f;  // a ragged row
+  DepthMap out, strict, alone, two_sided;
+  removeDepthEdges(in, 0.02f, out, 1.0f, true, 3.0f, &strict);
+  removeDepthEdges(in, 0.02f, alone, 1.0f, true, 3.0f);
+  removeDepthEdges(in, 0.02f, two_sided, 0.0f);
+  EXPECT_EQ(out.data, alone.data);
+  EXPECT_EQ(strict.data, two_sided.data);
+  int rims = 0;
+  for (std::size_t i = 0; i < out.data.size(); ++i)
+    rims += out.data[i] > 0 && !(strict.data[i] > 0);
+  EXPECT_GT(rims, 90);  // the board's rim column at least
 }
 
 }  // namespace

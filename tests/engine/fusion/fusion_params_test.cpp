@@ -35,6 +35,7 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.pose.absolute_prior_tilt = true;
   p.icp.huber_delta_m = 0.004;
   p.filter.edge_keep_near = 0.5;
+  p.filter.edge_near_min_gap = 2.5;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
   EXPECT_TRUE(q.volume.origin_m.isApprox(p.volume.origin_m));
@@ -76,6 +77,12 @@ TEST(FusionParams, BadFieldsNameTheField) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("filter.edge_keep_near"), std::string::npos);
+  }
+  try {
+    FusionParams::fromJson({{"filter", {{"edge_near_min_gap", -0.5}}}}, "m");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("filter.edge_near_min_gap"), std::string::npos);
   }
 }
 

@@ -7,7 +7,9 @@
 
 #include <cstdio>
 #include <limits>
+#include <memory>
 
+#include "engine/fusion/depth_pyramid.h"
 #include "synthetic_scene.h"
 
 namespace headscan::fusion {
@@ -282,6 +284,57 @@ TEST(KinectFusion, AbsoluteHardwarePriorBoundsTheMotionPriorsDrift) {
       "largest error along the orbit: motion prior only %.2f mm, with the absolute prior "
       "%.2f mm\n",
       drift * 1000, anchored * 1000);
+}
+
+// With the near-side edge rule the rim pixels (kept by the rule, dropped by
+// the two-sided one) go into the volume only: the tracked depth (level 0 of
+// the pyramid, the bilateral filter of the strict map) and the model raycast
+// for the next ICP leave them out, so tracking sees what it saw without the
+// rule.
+TEST(KinectFusion, NearSideRimsAreIntegratedButNotTracked) {
+  const test::Scene scene = test::tabletop();
+  const CameraIntrinsics K = test::testCamera();
+  const auto run = [&](double keep_near) {
+    FusionParams p = testParams();
+    p.filter.edge_keep_near = keep_near;
+    auto kf = std::make_unique<KinectFusion>(p, K);
+    kf->setInitialPose(test::orbitPose(0));
+    for (int i = 0; i < 3; ++i) {
+      const FrameResult r =
+          kf->processFrame(scene.render(K, test::orbitPose(i * 0.03)), std::nullopt, i);
+      EXPECT_EQ(r.record.state, TrackingState::Good) << i << ": " << r.record.reason;
+    }
+    return kf;
+  };
+  const auto with_rims = run(1.0);
+  const auto without = run(0.0);
+  // The last frame's rim pixels.
+  DepthMap metres, near, strict;
+  depthToMetres(scene.render(K, test::orbitPose(0.06)), metres);
+  const FilterParams& f = with_rims->params().filter;
+  removeDepthEdges(metres, static_cast<float>(f.edge_jump_per_m), near,
+                   static_cast<float>(f.edge_keep_near), true,
+                   static_cast<float>(f.edge_near_min_gap), &strict);
+  int rims = 0, tracked = 0, modelled = 0;
+  for (std::size_t i = 0; i < near.data.size(); ++i) {
+    if (!(near.data[i] > 0) || strict.data[i] > 0) continue;
+    ++rims;
+    tracked += with_rims->pyramid().depth[0].data[i] > 0;
+    modelled += isValid(with_rims->modelVertices().data[i]);
+  }
+  ASSERT_GT(rims, 200) << "the scene must have rims before a far background";
+  EXPECT_EQ(tracked, 0);
+  EXPECT_EQ(modelled, 0);
+  // ... but the volume has them: more observed weight than without the rule.
+  const auto totalWeight = [](const TsdfVolume& v) {
+    double w = 0;
+    for (int z = 0; z < v.resolution(); ++z)
+      for (int y = 0; y < v.resolution(); ++y)
+        for (int x = 0; x < v.resolution(); ++x)
+          w += TsdfVolume::weightFrames(v.voxel(x, y, z));
+    return w;
+  };
+  EXPECT_GT(totalWeight(with_rims->volume()), totalWeight(without->volume()) + 100.0);
 }
 
 }  // namespace
