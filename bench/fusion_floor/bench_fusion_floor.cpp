@@ -201,7 +201,7 @@ void diagnose(const Session& s, const Options& opt) {
   // the command line sets.
   fusion::TsdfVolume volume(params.volume, opt.tsdf);
   const fusion::PinholeF cam = fusion::PinholeF::from(s.manifest().intrinsics);
-  fusion::DepthMap metres, kept;
+  fusion::DepthMap metres, kept, strict;
   const int frames = opt.frames > 0 ? std::min(opt.frames, s.frameCount()) : s.frameCount();
   // The pipeline's edge filter (FusionParams::filter), or --edge-keep / --edge-near's.
   const float edge_keep =
@@ -209,7 +209,8 @@ void diagnose(const Session& s, const Options& opt) {
   const bool near_only = opt.edge_keep >= 0 ? opt.edge_near : params.filter.edge_keep_near > 0;
   const auto edgeFilter = [&](const fusion::DepthMap& in, fusion::DepthMap& out) {
     fusion::removeDepthEdges(in, static_cast<float>(params.filter.edge_jump_per_m), out, edge_keep,
-                             near_only, static_cast<float>(params.filter.edge_near_min_gap));
+                             near_only, static_cast<float>(params.filter.edge_near_min_gap),
+                             &strict);
   };
   std::vector<double> cpu;
   std::vector<DepthImage> depth(static_cast<std::size_t>(frames));
@@ -228,7 +229,8 @@ void diagnose(const Session& s, const Options& opt) {
     const double c0 = cpuMs();
     fusion::depthToMetres(depth[i], metres);
     edgeFilter(metres, kept);
-    volume.integrate(kept, cam, *gt);
+    volume.integrate(kept, cam, *gt, near_only ? &strict : nullptr,
+                     static_cast<float>(params.filter.edge_near_weight));
     cpu.push_back(cpuMs() - c0);
   }
   const TriangleMesh mesh = fusion::extractMesh(volume);

@@ -25,10 +25,13 @@ nlohmann::json FusionParams::toJson() const {
                  {"origin_m", origin},
                  {"truncation_m", volume.truncation_m},
                  {"max_weight", volume.max_weight}};
-  j["filter"] = {
-      {"radius_px", filter.radius_px},           {"sigma_space_px", filter.sigma_space_px},
-      {"sigma_depth_m", filter.sigma_depth_m},   {"edge_jump_per_m", filter.edge_jump_per_m},
-      {"edge_keep_near", filter.edge_keep_near}, {"edge_near_min_gap", filter.edge_near_min_gap}};
+  j["filter"] = {{"radius_px", filter.radius_px},
+                 {"sigma_space_px", filter.sigma_space_px},
+                 {"sigma_depth_m", filter.sigma_depth_m},
+                 {"edge_jump_per_m", filter.edge_jump_per_m},
+                 {"edge_keep_near", filter.edge_keep_near},
+                 {"edge_near_min_gap", filter.edge_near_min_gap},
+                 {"edge_near_weight", filter.edge_near_weight}};
   j["icp"] = {{"levels", icp.levels},
               {"iterations", {icp.iterations[0], icp.iterations[1], icp.iterations[2]}},
               {"max_distance_m", icp.max_distance_m},
@@ -103,6 +106,7 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(f, "edge_jump_per_m", p.filter.edge_jump_per_m, source, "filter");
     readField(f, "edge_keep_near", p.filter.edge_keep_near, source, "filter");
     readField(f, "edge_near_min_gap", p.filter.edge_near_min_gap, source, "filter");
+    readField(f, "edge_near_weight", p.filter.edge_near_weight, source, "filter");
   }
   if (j.contains("icp")) {
     const auto& c = j["icp"];
@@ -180,6 +184,8 @@ std::string FusionParams::validate() const {
     why << "filter.edge_keep_near must be finite and >= 0";
   else if (!(filter.edge_near_min_gap >= 0) || !std::isfinite(filter.edge_near_min_gap))
     why << "filter.edge_near_min_gap must be finite and >= 0";
+  else if (!(filter.edge_near_weight > 0 && filter.edge_near_weight <= 1))
+    why << "filter.edge_near_weight must be in (0, 1]";
   else if (icp.levels < 1 || icp.levels > 3)
     why << "icp.levels " << icp.levels << " must be 1, 2 or 3";
   else if (icp.iterations[0] < 0 || icp.iterations[1] < 0 || icp.iterations[2] < 0 ||

@@ -41,12 +41,12 @@ struct FilterParams {
   /// jump threshold, the occluder's clean rim (a crown against the far wall).
   /// The far side and mixed pixels are still dropped; the rim pixels are
   /// integrated but not tracked (ICP and its model get the two-sided map).
-  /// 0 (the default): both sides dropped. 1 (with edge_near_min_gap 3) fuses
-  /// the crowns: the ground-truth-pose floor's mean and RMS fall on all seven
-  /// subjects and demosthenes' max 13.2 -> 5.9 mm, but with tracking the
-  /// mean rose on five of seven sessions (rims fused at a tracked pose, a
-  /// millimetre off, land beside their surface): docs/fusion.md, "Rims
-  /// (session 6)". So it stays off.
+  /// 0 (the default): both sides dropped. 1 (with edge_near_min_gap 3 and
+  /// edge_near_weight 0.25) fuses the crowns: with tracking the ATE, mean
+  /// and RMS are equal or lower on all seven sessions measured and
+  /// demosthenes' max falls 11.8 -> 4.7 mm, but the max rises on three (the
+  /// mannequin's underside 8.0 -> 11.3 mm): docs/fusion.md, "Rims (session
+  /// 6)". So it stays off.
   double edge_keep_near = 0.0;
   /// With edge_keep_near: the near side is kept only where the farther
   /// pixels across its steps lie at least this times the jump threshold
@@ -56,6 +56,13 @@ struct FilterParams {
   /// floor max rose 6.8 -> 12.0 mm from mixes of its overhang's edge and the
   /// neck behind it (docs/fusion.md, "Rims (session 6)"). 0: any step.
   double edge_near_min_gap = 3.0;
+  /// With edge_keep_near: the TSDF weight of a rim pixel's measurement, as a
+  /// fraction (0, 1] of a frame (TsdfVolume::integrate's rim_weight). A
+  /// grazing return fused at a tracked pose a millimetre off lands beside
+  /// its surface; at 0.25 the tracked mean and RMS with the rule were equal
+  /// or lower than without it on all seven sessions, at 1 the mean was
+  /// higher on five (docs/fusion.md, "Rims (session 6)").
+  double edge_near_weight = 0.25;
 };
 
 /// Projective point-to-plane ICP, frame to model (Newcombe et al. 2011, sec. 3.5).

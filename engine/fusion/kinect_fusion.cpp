@@ -248,7 +248,8 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
 
   if (integrate) {
     t0 = Clock::now();
-    volume_.integrate(raw_, camera_, pose);
+    volume_.integrate(raw_, camera_, pose, keep_near ? &strict_ : nullptr,
+                      static_cast<float>(params_.filter.edge_near_weight));
     out.timings.integrate_ms = msSince(t0);
     ++tracked_frames_;
   }
@@ -286,13 +287,15 @@ FrameResult KinectFusion::fuseFrameAtPose(const DepthImage& depth, const Pose& T
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
   depthToMetres(depth, unfiltered_);
+  const bool keep_near = params_.filter.edge_keep_near > 0;
   removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
-                   static_cast<float>(params_.filter.edge_keep_near),
-                   params_.filter.edge_keep_near > 0,
-                   static_cast<float>(params_.filter.edge_near_min_gap));
+                   static_cast<float>(params_.filter.edge_keep_near), keep_near,
+                   static_cast<float>(params_.filter.edge_near_min_gap),
+                   keep_near ? &strict_ : nullptr);
   out.timings.filter_ms = msSince(t0);
   t0 = Clock::now();
-  volume_.integrate(raw_, camera_, T_world_camera);
+  volume_.integrate(raw_, camera_, T_world_camera, keep_near ? &strict_ : nullptr,
+                    static_cast<float>(params_.filter.edge_near_weight));
   out.timings.integrate_ms = msSince(t0);
   out.timings.cpu_ms = processCpuMs() - cpu0;
   out.record.state = TrackingState::Good;

@@ -298,11 +298,32 @@ __attribute__((target("avx2"))) bool projectBrickRowAvx2(const Eigen::Vector3f& 
 
 }  // namespace
 
-void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose& T) {
+void TsdfVolume::weighRims(const DepthMap& depth, const DepthMap& strict, float rim_weight) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, depth.data.size(), 8192),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                        if (pixel_weight_[i] == 0 || strict.data[i] > 0) continue;
+                        pixel_weight_[i] = static_cast<std::uint16_t>(
+                            std::max(1L, std::lround(pixel_weight_[i] * rim_weight)));
+                      }
+                    });
+}
+
+void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose& T,
+                           const DepthMap* strict, float rim_weight) {
+  if (strict && (strict->width != depth.width || strict->height != depth.height))
+    throw InputError(std::string("TSDF integration"),
+                     "the strict depth map is " + std::to_string(strict->width) + " x " +
+                         std::to_string(strict->height) + ", the depth map " +
+                         std::to_string(depth.width) + " x " + std::to_string(depth.height));
+  if (!(rim_weight > 0.0f && rim_weight <= 1.0f))
+    throw InputError(std::string("TSDF integration"),
+                     "rim weight " + std::to_string(rim_weight) + " is not in (0, 1]");
   const bool track_near = options_.mesh_near_voxels > 0;
   // Once, when the option first asks for it: never per frame.
   if (track_near && near_.size() != voxels_.size()) near_.assign(voxels_.size(), NearVoxel{});
   computePixelWeights(depth, K);
+  if (strict && rim_weight < 1.0f) weighRims(depth, *strict, rim_weight);
   markBricks(depth, K, T);
   // Camera coordinates of voxel centres: p_c = R^T (origin + vs * i - t).
   const Eigen::Matrix3f Rt = T.linear().transpose().cast<float>();

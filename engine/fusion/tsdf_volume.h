@@ -138,7 +138,16 @@ class TsdfVolume {
   /// touches gets the projective TSDF update (tsdf_kernels.h), weighted by
   /// the pixel's incidence (TsdfOptions). Not thread-safe against other calls
   /// on this volume; runs in parallel inside.
-  void integrate(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera);
+  /// With `strict` (the same frame with both sides of every depth step
+  /// dropped, removeDepthEdges' strict map) a pixel that `depth` has and
+  /// `strict` lacks, a rim pixel kept by the near-side edge rule, is fused at
+  /// `rim_weight` (0..1] of its weight, at least the smallest unit: a rim's
+  /// grazing return, fused at a tracked pose a millimetre off, lands beside
+  /// its surface (docs/fusion.md, "Rims (session 6)").
+  /// @throws InputError when `strict` is not the size of `depth` or
+  /// `rim_weight` is not in (0, 1].
+  void integrate(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera,
+                 const DepthMap* strict = nullptr, float rim_weight = 1.0f);
 
   /// Raycasts the zero level set as seen by camera `K` at T_world_camera into
   /// world-frame vertex and normal maps (resized to K; invalid = NaN). With a
@@ -188,6 +197,7 @@ class TsdfVolume {
   bool sampleGrid(const Eigen::Vector3f& g, float& f) const;
   void markBricks(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera);
   void computePixelWeights(const DepthMap& depth, const PinholeF& K);
+  void weighRims(const DepthMap& depth, const DepthMap& strict, float rim_weight);
 
   VolumeParams params_;
   TsdfOptions options_;

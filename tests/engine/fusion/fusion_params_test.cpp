@@ -36,6 +36,7 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.icp.huber_delta_m = 0.004;
   p.filter.edge_keep_near = 0.5;
   p.filter.edge_near_min_gap = 2.5;
+  p.filter.edge_near_weight = 0.5;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
   EXPECT_TRUE(q.volume.origin_m.isApprox(p.volume.origin_m));
@@ -83,6 +84,14 @@ TEST(FusionParams, BadFieldsNameTheField) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("filter.edge_near_min_gap"), std::string::npos);
+  }
+  for (const double w : {0.0, 1.5}) {
+    try {
+      FusionParams::fromJson({{"filter", {{"edge_near_weight", w}}}}, "m");
+      FAIL() << w;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("filter.edge_near_weight"), std::string::npos);
+    }
   }
 }
 

@@ -367,6 +367,56 @@ TEST(TsdfVolume, GrazingMeasurementsBeyondTheLimitAreNotFused) {
   EXPECT_GT(observedNearCentre(plain), 100);
 }
 
+// A plane seen head on, the right half of the image marked as rim pixels
+// (missing in the strict map): voxels seen through those pixels carry
+// rim_weight of a frame, the others a whole frame, and the TSDF values are
+// those of the plain integration. Bad inputs are rejected.
+TEST(TsdfVolume, RimPixelsAreFusedAtTheRimWeight) {
+  test::Scene scene;
+  scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.6});
+  const CameraIntrinsics K = test::testCamera();
+  DepthMap d, strict;
+  depthToMetres(scene.render(K, Pose::Identity()), d);
+  strict = d;
+  for (int v = 0; v < strict.height; ++v)
+    for (int u = strict.width / 2; u < strict.width; ++u)
+      strict(u, v) = 0.0f;
+  const VolumeParams vp = smallVolume({0, 0, 0.6});
+  TsdfVolume plain(vp), rims(vp);
+  plain.integrate(d, PinholeF::from(K), Pose::Identity());
+  rims.integrate(d, PinholeF::from(K), Pose::Identity(), &strict, 0.25f);
+  int whole = 0, quarter = 0, other = 0;
+  for (int z = 0; z < vp.resolution; ++z)
+    for (int y = 0; y < vp.resolution; ++y)
+      for (int x = 0; x < vp.resolution; ++x) {
+        const Voxel& a = plain.voxel(x, y, z);
+        const Voxel& b = rims.voxel(x, y, z);
+        if (a.weight == 0) {
+          EXPECT_EQ(b.weight, 0);
+          continue;
+        }
+        EXPECT_EQ(a.tsdf, b.tsdf);
+        const float w = TsdfVolume::weightFrames(b);
+        // x grows with u (camera at the identity pose looking along +z).
+        const bool right = rims.origin().x() + rims.voxelSize() * x > 0.005f;
+        const bool left = rims.origin().x() + rims.voxelSize() * x < -0.005f;
+        if (w == 1.0f && !right)
+          ++whole;
+        else if (w == 0.25f && !left)
+          ++quarter;
+        else
+          ++other;
+      }
+  EXPECT_GT(whole, 10000);
+  EXPECT_GT(quarter, 10000);
+  EXPECT_EQ(other, 0);
+  DepthMap small;
+  small.resize(4, 4);
+  EXPECT_THROW(rims.integrate(d, PinholeF::from(K), Pose::Identity(), &small, 0.25f), InputError);
+  EXPECT_THROW(rims.integrate(d, PinholeF::from(K), Pose::Identity(), &strict, 0.0f), InputError);
+  EXPECT_THROW(rims.integrate(d, PinholeF::from(K), Pose::Identity(), &strict, 1.5f), InputError);
+}
+
 TEST(TsdfKernels, IncidenceWeightFollowsTheKinectNoise) {
   EXPECT_FLOAT_EQ(incidenceWeight(1.0f, 0.0f), 1.0f);
   // Fankhauser et al.: sigma 1.3 mm head-on at 1 m, 1.7 mm at 60 degrees,
