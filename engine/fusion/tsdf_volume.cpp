@@ -299,14 +299,15 @@ __attribute__((target("avx2"))) bool projectBrickRowAvx2(const Eigen::Vector3f& 
 }  // namespace
 
 void TsdfVolume::weighRims(const DepthMap& depth, const DepthMap& strict, float rim_weight) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, depth.data.size(), 8192),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i < r.end(); ++i) {
-                        if (pixel_weight_[i] == 0 || strict.data[i] > 0) continue;
-                        pixel_weight_[i] = static_cast<std::uint16_t>(
-                            std::max(1L, std::lround(pixel_weight_[i] * rim_weight)));
-                      }
-                    });
+  const std::size_t n = std::min(depth.data.size(), pixel_weight_.size());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          if (pixel_weight_[i] == 0 || strict.data[i] > 0) continue;
+          pixel_weight_[i] =
+              static_cast<std::uint16_t>(std::max(1L, std::lround(pixel_weight_[i] * rim_weight)));
+        }
+      });
 }
 
 void TsdfVolume::integrate(const DepthMap& depth, const PinholeF& K, const Pose& T,
