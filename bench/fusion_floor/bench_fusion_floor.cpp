@@ -209,7 +209,7 @@ void diagnose(const Session& s, const Options& opt) {
   const auto edgeFilter = [&](const fusion::DepthMap& in, fusion::DepthMap& out) {
     fusion::removeDepthEdges(in, static_cast<float>(params.filter.edge_jump_per_m), out, edge_keep,
                              near_only, static_cast<float>(params.filter.edge_near_min_gap),
-                             &strict);
+                             near_only ? &strict : nullptr);
   };
   std::vector<double> cpu;
   std::vector<DepthImage> depth(static_cast<std::size_t>(frames));

@@ -127,18 +127,7 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
 
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
-  depthToMetres(depth, unfiltered_);
-  // With the near-side rule the rim pixels are integrated but not tracked:
-  // a rim's grazing return lies off its surface by millimetres along the
-  // ray, which the TSDF's average absorbs and ICP's point-to-plane residual
-  // does not (ATE equal or lower on 5 of 7 sessions than with ICP fed the
-  // rims: docs/fusion.md, "Rims (session 6)").
-  const bool keep_near = params_.filter.edge_keep_near > 0;
-  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
-                   static_cast<float>(params_.filter.edge_keep_near), keep_near,
-                   static_cast<float>(params_.filter.edge_near_min_gap),
-                   keep_near ? &strict_ : nullptr);
-  const DepthMap& tracked = keep_near ? strict_ : raw_;
+  const DepthMap& tracked = dropDepthEdges(depth);
   bilateralFilter(tracked, params_.filter, pyramid_.depth[0]);
   pyramid_.build(intrinsics_, params_.icp.levels, static_cast<float>(params_.filter.sigma_depth_m));
   out.timings.filter_ms = msSince(t0);
@@ -248,8 +237,7 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
 
   if (integrate) {
     t0 = Clock::now();
-    volume_.integrate(raw_, camera_, pose, keep_near ? &strict_ : nullptr,
-                      static_cast<float>(params_.filter.edge_near_weight));
+    integrateDepth(pose);
     out.timings.integrate_ms = msSince(t0);
     ++tracked_frames_;
   }
@@ -272,6 +260,27 @@ FrameResult KinectFusion::processFrame(const DepthImage& depth,
   return out;
 }
 
+const DepthMap& KinectFusion::dropDepthEdges(const DepthImage& depth) {
+  depthToMetres(depth, unfiltered_);
+  // With the near-side rule the rim pixels are integrated but not tracked:
+  // a rim's grazing return lies off its surface by millimetres along the
+  // ray, which the TSDF's average absorbs and ICP's point-to-plane residual
+  // does not (ATE equal or lower on 5 of 7 sessions than with ICP fed the
+  // rims: docs/fusion.md, "Rims (session 6)").
+  const bool keep_near = params_.filter.edge_keep_near > 0;
+  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
+                   static_cast<float>(params_.filter.edge_keep_near), keep_near,
+                   static_cast<float>(params_.filter.edge_near_min_gap),
+                   keep_near ? &strict_ : nullptr);
+  return keep_near ? strict_ : raw_;
+}
+
+void KinectFusion::integrateDepth(const Pose& T_world_camera) {
+  const bool keep_near = params_.filter.edge_keep_near > 0;
+  volume_.integrate(raw_, camera_, T_world_camera, keep_near ? &strict_ : nullptr,
+                    static_cast<float>(params_.filter.edge_near_weight));
+}
+
 FrameResult KinectFusion::fuseFrameAtPose(const DepthImage& depth, const Pose& T_world_camera,
                                           int frame_index) {
   FrameResult out;
@@ -286,16 +295,10 @@ FrameResult KinectFusion::fuseFrameAtPose(const DepthImage& depth, const Pose& T
   }
   const double cpu0 = processCpuMs();
   auto t0 = Clock::now();
-  depthToMetres(depth, unfiltered_);
-  const bool keep_near = params_.filter.edge_keep_near > 0;
-  removeDepthEdges(unfiltered_, static_cast<float>(params_.filter.edge_jump_per_m), raw_,
-                   static_cast<float>(params_.filter.edge_keep_near), keep_near,
-                   static_cast<float>(params_.filter.edge_near_min_gap),
-                   keep_near ? &strict_ : nullptr);
+  dropDepthEdges(depth);
   out.timings.filter_ms = msSince(t0);
   t0 = Clock::now();
-  volume_.integrate(raw_, camera_, T_world_camera, keep_near ? &strict_ : nullptr,
-                    static_cast<float>(params_.filter.edge_near_weight));
+  integrateDepth(T_world_camera);
   out.timings.integrate_ms = msSince(t0);
   out.timings.cpu_ms = processCpuMs() - cpu0;
   out.record.state = TrackingState::Good;

@@ -96,6 +96,12 @@ class KinectFusion {
 
  private:
   Pose predictPose(const std::optional<Pose>& hw) const;
+  // The frame in metres with its depth edges dropped (raw_, what is
+  // integrated) and, with filter.edge_keep_near, the map with both sides of
+  // every step dropped (strict_); returns the map tracking uses.
+  const DepthMap& dropDepthEdges(const DepthImage& depth);
+  // Fuses raw_ at the pose, the rim pixels at filter.edge_near_weight.
+  void integrateDepth(const Pose& T_world_camera);
 
   FusionParams params_;
   CameraIntrinsics intrinsics_;
