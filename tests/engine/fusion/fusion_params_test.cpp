@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <string>
+
 #include "engine/core/error.h"
 
 namespace headscan::fusion {
@@ -45,54 +48,39 @@ TEST(FusionParams, RoundTripsThroughJson) {
   EXPECT_FALSE(r.volume.origin_m.allFinite());
 }
 
-TEST(FusionParams, BadFieldsNameTheField) {
-  nlohmann::json j = {{"volume", {{"resolution", 100}}}};
+// The parameters in `j` are rejected with an InputError whose message names
+// `source` and every one of `names` (the field).
+void expectRejected(const nlohmann::json& j, const std::string& source,
+                    std::initializer_list<const char*> names) {
   try {
-    FusionParams::fromJson(j, "manifest.json");
-    FAIL();
+    FusionParams::fromJson(j, source);
+    ADD_FAILURE() << "accepted: " << j.dump();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("manifest.json"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("volume.resolution"), std::string::npos);
+    const std::string what = e.what();
+    EXPECT_NE(what.find(source), std::string::npos) << what;
+    for (const char* name : names)
+      EXPECT_NE(what.find(name), std::string::npos) << what;
   }
+}
+
+TEST(FusionParams, BadFieldsNameTheField) {
+  expectRejected({{"volume", {{"resolution", 100}}}}, "manifest.json", {"volume.resolution"});
   EXPECT_THROW(FusionParams::fromJson({{"icp", {{"max_distance_m", "far"}}}}, "m"), InputError);
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"mode", "sideways"}}}}, "m"), InputError);
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"prior_sigma_rotation_deg", 0}}}}, "m"),
                InputError);
   EXPECT_THROW(FusionParams::fromJson({{"icp", {{"huber_delta_m", -1}}}}, "m"), InputError);
-  try {
-    FusionParams::fromJson({{"pose", {{"prior_sigma_scale", -1}}}}, "m");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("pose.prior_sigma_scale"), std::string::npos);
-  }
-  try {
-    FusionParams::fromJson({{"pose", {{"absolute_prior_scale", -0.1}}}}, "m");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("pose.absolute_prior_scale"), std::string::npos);
-  }
+  expectRejected({{"pose", {{"prior_sigma_scale", -1}}}}, "--params", {"pose.prior_sigma_scale"});
+  expectRejected({{"pose", {{"absolute_prior_scale", -0.1}}}}, "--params",
+                 {"pose.absolute_prior_scale"});
   EXPECT_THROW(FusionParams::fromJson({{"pose", {{"icp_weight", 0}, {"hardware_weight", 0}}}}, "m"),
                InputError);
-  try {
-    FusionParams::fromJson({{"filter", {{"edge_keep_near", -1}}}}, "m");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("filter.edge_keep_near"), std::string::npos);
-  }
-  try {
-    FusionParams::fromJson({{"filter", {{"edge_near_min_gap", -0.5}}}}, "m");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("filter.edge_near_min_gap"), std::string::npos);
-  }
-  for (const double w : {0.0, 1.5}) {
-    try {
-      FusionParams::fromJson({{"filter", {{"edge_near_weight", w}}}}, "m");
-      FAIL() << w;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("filter.edge_near_weight"), std::string::npos);
-    }
-  }
+  expectRejected({{"filter", {{"edge_keep_near", -1}}}}, "--params", {"filter.edge_keep_near"});
+  expectRejected({{"filter", {{"edge_near_min_gap", -0.5}}}}, "--params",
+                 {"filter.edge_near_min_gap"});
+  for (const double w : {0.0, 1.5})
+    expectRejected({{"filter", {{"edge_near_weight", w}}}}, "--params",
+                   {"filter.edge_near_weight"});
 }
 
 }  // namespace
