@@ -183,8 +183,19 @@ class ReconstructVerb : public Verb {
       const fusion::SurfaceAccuracy acc = fusion::surfaceAccuracy(
           r.mesh, subject, visible, fusion::volumeBox(r.params.volume), 0.02,
           fusion::trajectoryAlignment(r.poses, session), fusion::groundTruthSupportZ(session));
+      // Each direction's own mean and max say whether an error is missing
+      // surface (truth to reconstruction) or extra surface (the reverse).
       result["accuracy_mm"] = {
-          {"mean", acc.mean_m * 1000}, {"rms", acc.rms_m * 1000}, {"max", acc.max_m * 1000}};
+          {"mean", acc.mean_m * 1000},
+          {"rms", acc.rms_m * 1000},
+          {"max", acc.max_m * 1000},
+          {"reconstruction_to_truth",
+           {{"mean", acc.mean_reconstruction_to_truth_m * 1000},
+            {"max", acc.max_reconstruction_to_truth_m * 1000}}},
+          {"truth_to_reconstruction",
+           {{"mean", acc.mean_truth_to_reconstruction_m * 1000},
+            {"max", acc.max_truth_to_reconstruction_m * 1000}}},
+          {"worst_point_m", {acc.worst_point_m.x(), acc.worst_point_m.y(), acc.worst_point_m.z()}}};
     }
     nlohmann::json record = result;
     record["params"] = r.params.toJson();

@@ -1,10 +1,11 @@
 // `headscan reconstruct` on the real TUM fr3/teddy frames through the built
 // executable: the shared data stays untouched (the records go beside the
 // mesh), the ATE against the motion capture is printed, and bad options are
-// named.
+// named; on a simulated session the accuracy is printed per direction.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,35 @@ TEST(CliReconstruct, TumSequenceWritesRecordsBesideTheMeshAndPrintsTheAte) {
   EXPECT_TRUE(fs::is_regular_file(dir / "teddy_reconstruct" / "reconstruct.json"));
   EXPECT_FALSE(fs::exists(tum / "estimated"));
   EXPECT_EQ(fs::last_write_time(tum), before);
+}
+
+TEST(CliReconstruct, SimulatedSessionPrintsEachDirectionOfTheAccuracy) {
+  const fs::path dir = test::scratchDir("cli_reconstruct_sim");
+  const fs::path session = dir / "session";
+  const test::CommandResult sim = test::runCli(
+      "simulate --scene table --frames 12 --seed 3 --out '" + session.string() + "' -q");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const test::CommandResult r = test::runCli("reconstruct '" + session.string() + "' --out '" +
+                                             (dir / "bust.ply").string() + "' --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json a = nlohmann::json::parse(r.out).at("accuracy_mm");
+  const double to_truth = a.at("reconstruction_to_truth").at("max").get<double>();
+  const double to_rec = a.at("truth_to_reconstruction").at("max").get<double>();
+  // The two-sided max is the larger direction's; the two-sided mean lies
+  // between the directions' means (it weighs them by their samples).
+  EXPECT_DOUBLE_EQ(a.at("max").get<double>(), std::max(to_truth, to_rec));
+  const double m1 = a.at("reconstruction_to_truth").at("mean").get<double>();
+  const double m2 = a.at("truth_to_reconstruction").at("mean").get<double>();
+  EXPECT_GE(a.at("mean").get<double>(), std::min(m1, m2) - 1e-9);
+  EXPECT_LE(a.at("mean").get<double>(), std::max(m1, m2) + 1e-9);
+  EXPECT_GT(m1, 0.0);
+  // Twelve frames round the loop leave most of the seen surface unfused:
+  // what is missing dominates, and its worst point lies on the bust.
+  EXPECT_GT(m2, m1);
+  const auto& w = a.at("worst_point_m");
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_LT(std::hypot(w[0].get<double>(), w[1].get<double>()), 0.3);
+  EXPECT_GT(w[2].get<double>(), 0.7);
 }
 
 TEST(CliReconstruct, BadPoseWeightsAreNamed) {
