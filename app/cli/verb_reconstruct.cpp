@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -70,6 +71,9 @@ class ReconstructVerb : public Verb {
     command.add_option("--voxel", voxel_, "Voxel size, metres (default 0.002)");
     command.add_option("--size", size_, "Side of the cubic volume, metres (default 0.512)");
     command.add_option("--frames", frames_, "Use only the first N frames (default: all)");
+    command.add_option("--fill-holes", fill_,
+                       "Close holes up to this size (metres) where the frames measured surface; "
+                       "0: none (default 0.12)");
     command.add_option("--poses-out", poses_out_,
                        "Folder for the estimated poses, tracking and result record (default: "
                        "the session; beside the mesh as MESH-stem_reconstruct/ when the session "
@@ -103,6 +107,11 @@ class ReconstructVerb : public Verb {
     if (voxel_ < 0 || size_ < 0 || frames_ < 0)
       throw InputError(std::string("--voxel/--size/--frames"), "must not be negative");
     o.max_frames = frames_;
+    if (fill_) {
+      if (!(*fill_ >= 0 && *fill_ <= 1))
+        throw InputError(std::string("--fill-holes"), "must be in [0, 1] m");
+      o.params.fill.max_hole_m = *fill_;
+    }
 
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
@@ -159,6 +168,10 @@ class ReconstructVerb : public Verb {
                                  {"camera_up_frames", c.camera_up_samples},
                                  {"residual_deg", c.camera_up_residual_rad * 180 / M_PI}};
     }
+    result["fill"] = {{"holes", r.fill.holes},
+                      {"filled", r.fill.filled},
+                      {"faces_added", r.fill.faces_added},
+                      {"faces_measured", r.fill.faces_measured}};
     result["mesh"] = out_;
     result["vertices"] = r.mesh.vertices.size();
     result["triangles"] = r.mesh.faces.size();
@@ -212,6 +225,11 @@ class ReconstructVerb : public Verb {
     console.result(result);
     if (!console.json()) {
       console.text("mesh: " + out_ + " (" + std::to_string(r.mesh.faces.size()) + " triangles)");
+      if (r.fill.faces_added > 0)
+        console.text("holes: " + std::to_string(r.fill.filled) + " of " +
+                     std::to_string(r.fill.holes) + " patched where the frames measured them (" +
+                     std::to_string(r.fill.faces_measured) + " of " +
+                     std::to_string(r.fill.faces_added) + " patch faces kept)");
       console.text("frames: " + std::to_string(r.tracking.size()) + ", median " +
                    fixed(r.median_ms_per_frame, 1) + " ms/frame (filter " +
                    fixed(r.median_stage_ms.filter_ms, 1) + ", icp " +
@@ -235,10 +253,15 @@ class ReconstructVerb : public Verb {
         console.text("trajectory error (ATE RMSE): " +
                      fixed(result["ate_rmse_m"].get<double>() * 1000, 2) + " mm");
       if (result.contains("accuracy_mm"))
-        console.text("surface error vs ground truth: mean " +
-                     fixed(result["accuracy_mm"]["mean"].get<double>(), 2) + " mm, RMS " +
-                     fixed(result["accuracy_mm"]["rms"].get<double>(), 2) + " mm, max " +
-                     fixed(result["accuracy_mm"]["max"].get<double>(), 2) + " mm");
+        console.text(
+            "surface error vs ground truth: mean " +
+            fixed(result["accuracy_mm"]["mean"].get<double>(), 2) + " mm, RMS " +
+            fixed(result["accuracy_mm"]["rms"].get<double>(), 2) + " mm, max " +
+            fixed(result["accuracy_mm"]["max"].get<double>(), 2) + " mm (max " +
+            fixed(result["accuracy_mm"]["reconstruction_to_truth"]["max"].get<double>(), 2) +
+            " mm of extra surface, " +
+            fixed(result["accuracy_mm"]["truth_to_reconstruction"]["max"].get<double>(), 2) +
+            " mm of missing surface)");
     }
     return 0;
   }
@@ -269,6 +292,7 @@ class ReconstructVerb : public Verb {
   double voxel_ = 0;
   double size_ = 0;
   int frames_ = 0;
+  std::optional<double> fill_;
 };
 
 }  // namespace

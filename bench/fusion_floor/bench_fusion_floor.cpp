@@ -40,6 +40,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -232,7 +233,12 @@ void diagnose(const Session& s, const Options& opt) {
                      static_cast<float>(params.filter.edge_near_weight));
     cpu.push_back(cpuMs() - c0);
   }
-  const TriangleMesh mesh = fusion::extractMesh(volume);
+  TriangleMesh mesh = fusion::extractMesh(volume);
+  // The reconstruction's last step, as reconstructSession takes it.
+  std::map<int, Pose> at;
+  for (int i = 0; i < frames; ++i)
+    if (have[i]) at[s.frame(i).index] = pose[i];
+  const fusion::MeshFillReport fill = fusion::fillSessionHoles(mesh, s, at, params);
   const TriangleMesh subject = readMesh(s.groundTruthSubjectMesh());
   const TriangleMesh visible = readMesh(s.groundTruthVisibleMesh());
   const AxisBox box = fusion::volumeBox(params.volume);
@@ -248,6 +254,8 @@ void diagnose(const Session& s, const Options& opt) {
       1e3 * acc.max_reconstruction_to_truth_m, 1e3 * acc.mean_truth_to_reconstruction_m,
       1e3 * acc.max_truth_to_reconstruction_m, acc.worst_point_m.x(), acc.worst_point_m.y(),
       acc.worst_point_m.z());
+  std::printf("measured hole filling: %zu of %zu holes patched, %zu of %zu patch faces measured\n",
+              fill.filled, fill.holes, fill.faces_measured, fill.faces_added);
 
   // The two cut meshes again, sampled as the metric samples them.
   // --support-cut: the diagnosis without the support (table top) that lies

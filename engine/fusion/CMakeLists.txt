@@ -24,7 +24,7 @@ if(TARGET headscan::engine_session)
   endif()
 endif()
 if(TARGET headscan::engine_meshing)
-  list(APPEND fusion_sources tsdf_mesh.cpp)
+  list(APPEND fusion_sources measured_fill.cpp tsdf_mesh.cpp)
   list(APPEND fusion_private_deps headscan::engine_meshing)
 endif()
 headscan_engine_stage(fusion

@@ -57,6 +57,10 @@ nlohmann::json FusionParams::toJson() const {
                {"icp_weight", pose.icp_weight},
                {"hardware_weight", pose.hardware_weight},
                {"mode", toString(pose.mode)}};
+  j["fill"] = {{"max_hole_m", fill.max_hole_m},
+               {"tolerance_m", fill.tolerance_m},
+               {"max_incidence_deg", fill.max_incidence_deg},
+               {"min_frames", fill.min_frames}};
   return j;
 }
 
@@ -107,6 +111,13 @@ FusionParams FusionParams::fromJson(const nlohmann::json& j, const std::string& 
     readField(f, "edge_keep_near", p.filter.edge_keep_near, source, "filter");
     readField(f, "edge_near_min_gap", p.filter.edge_near_min_gap, source, "filter");
     readField(f, "edge_near_weight", p.filter.edge_near_weight, source, "filter");
+  }
+  if (j.contains("fill")) {
+    const auto& f = j["fill"];
+    readField(f, "max_hole_m", p.fill.max_hole_m, source, "fill");
+    readField(f, "tolerance_m", p.fill.tolerance_m, source, "fill");
+    readField(f, "max_incidence_deg", p.fill.max_incidence_deg, source, "fill");
+    readField(f, "min_frames", p.fill.min_frames, source, "fill");
   }
   if (j.contains("icp")) {
     const auto& c = j["icp"];
@@ -220,6 +231,14 @@ std::string FusionParams::validate() const {
            !std::isfinite(pose.hardware_weight))
     why << "pose weights (" << pose.icp_weight << ", " << pose.hardware_weight
         << ") must be non-negative with a positive sum";
+  else if (!(fill.max_hole_m >= 0 && fill.max_hole_m <= 1))
+    why << "fill.max_hole_m " << fill.max_hole_m << " must be in [0, 1] m";
+  else if (!finitePositive(fill.tolerance_m) || fill.tolerance_m > 0.1)
+    why << "fill.tolerance_m " << fill.tolerance_m << " must be in (0, 0.1] m";
+  else if (!(fill.max_incidence_deg > 0 && fill.max_incidence_deg <= 90))
+    why << "fill.max_incidence_deg " << fill.max_incidence_deg << " must be in (0, 90]";
+  else if (fill.min_frames < 1 || fill.min_frames > 100000)
+    why << "fill.min_frames " << fill.min_frames << " must be in [1, 100000]";
   return why.str();
 }
 

@@ -106,6 +106,29 @@ enum class BlendMode {
   Relative,
 };
 
+/// Closing the mesh's holes where the sensor measured surface that the TSDF
+/// lost (a crown seen only at its silhouette, whose rim pixels the edge
+/// filter drops; a pocket seen by a few grazing returns): each hole up to
+/// `max_hole_m` across gets a faired patch (engine/meshing/hole_filling.h),
+/// and a patch face stays only where at least `min_frames` frames measured
+/// it: a raw return at the face's pixel within `tolerance_m` of its depth,
+/// seen within `max_incidence_deg` of its normal. A patch over surface no
+/// ray met (the undersides of chin and jaw, which a faired patch would close
+/// as well) is left out, so the mesh keeps to what was scanned
+/// (docs/fusion.md, "Measured hole filling (session 7)").
+struct MeshFillParams {
+  /// The largest hole filled: the largest distance between two of its
+  /// boundary vertices (a head's crown hole is 5-8 cm). 0: no filling.
+  double max_hole_m = 0.12;
+  /// A return measures a face when its depth lies this close to the face
+  /// centre's (about the Kinect v2's noise at 70 degrees).
+  double tolerance_m = 0.004;
+  /// ... and the face is seen within this angle of its normal: the Kinect
+  /// v2 returns nothing beyond 75 degrees.
+  double max_incidence_deg = 75.0;
+  int min_frames = 1;
+};
+
 /// How the hardware (IMU and odometry) pose is used.
 struct PoseFusionParams {
   bool use_hardware = true;
@@ -162,6 +185,7 @@ struct FusionParams {
   IcpParams icp;
   TrackingLossParams loss;
   PoseFusionParams pose;
+  MeshFillParams fill;
 
   nlohmann::json toJson() const;
   /// Reads the fields present in `j` over the defaults.

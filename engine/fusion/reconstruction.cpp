@@ -8,6 +8,7 @@
 #include "engine/compare/distance.h"
 #include "engine/compare/sampling.h"
 #include "engine/core/error.h"
+#include "engine/fusion/depth_pyramid.h"
 #include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/support_plane.h"
 
@@ -275,9 +276,41 @@ ReconstructionResult reconstructSession(
   out.median_stage_ms = {median(filter), median(icp), median(integ), median(ray), median(cpu)};
   if (options.extract_mesh) {
     const double done = static_cast<double>(frames) / (frames + 2);
-    out.mesh = extractMesh(kf.volume(), progress.sub(done, 1.0));
+    const double meshed = static_cast<double>(frames + 1) / (frames + 2);
+    out.mesh = extractMesh(kf.volume(), progress.sub(done, meshed));
+    out.fill = fillSessionHoles(out.mesh, session, out.poses, params, progress.sub(meshed, 1.0));
   }
   return out;
+}
+
+MeshFillReport fillSessionHoles(TriangleMesh& mesh, const Session& session,
+                                const std::map<int, Pose>& poses, const FusionParams& params,
+                                const Progress& progress) {
+  const CameraIntrinsics& K = session.manifest().intrinsics;
+  int next = 0;
+  const int n = session.frameCount();
+  // The raw depth (range limits only): the edge filter's dropped rims are
+  // the measurements the patches stand in for.
+  const auto nextFrame = [&](DepthMap& depth, Pose& T) {
+    for (; next < n; ++next) {
+      const auto it = poses.find(session.frame(next).index);
+      if (it == poses.end()) continue;
+      DepthImage raw;
+      try {
+        raw = session.loadDepth(next);
+      } catch (const InputError&) {
+        continue;  // reported as rejected by the fusion already
+      }
+      if (!frameRejectionReason(raw, K, params.loss.min_valid_fraction).empty()) continue;
+      depthToMetres(raw, depth);
+      T = it->second;
+      ++next;
+      return true;
+    }
+    return false;
+  };
+  return fillMeasuredHoles(mesh, params.fill, PinholeF::from(K), nextFrame,
+                           static_cast<int>(poses.size()), progress);
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include "engine/fusion/fusion_params.h"
 #include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/kinect_fusion.h"
+#include "engine/fusion/measured_fill.h"
 #include "engine/session/session.h"
 
 namespace headscan::fusion {
@@ -49,7 +50,19 @@ struct ReconstructionResult {
   /// Medians per stage, ms.
   StageTimings median_stage_ms;
   std::size_t volume_bytes = 0;
+  /// What the measured hole filling did (FusionParams::fill).
+  MeshFillReport fill;
 };
+
+/// The reconstruction's last step, on its mesh: the holes up to
+/// params.fill.max_hole_m closed where the session's frames, at `poses` (by
+/// frame index; frames without one are left out, as are unreadable and
+/// rejected ones), measured surface (measured_fill.h). reconstructSession
+/// calls it; the floor bench calls it with ground-truth poses.
+/// @throws Cancelled when `progress` is cancelled.
+MeshFillReport fillSessionHoles(TriangleMesh& mesh, const Session& session,
+                                const std::map<int, Pose>& poses, const FusionParams& params,
+                                const Progress& progress = Progress());
 
 /// The hardware pose's options for a session as `reconstructSession` takes
 /// them: odometry and IMU as `params.pose.use_hardware` says, and the camera's

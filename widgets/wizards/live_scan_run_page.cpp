@@ -9,13 +9,18 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "devices/sim/simulator.h"
 #include "engine/core/error.h"
+#include "engine/fusion/depth_pyramid.h"
 #include "engine/fusion/hardware_pose.h"
 #include "engine/fusion/hardware_pose_stream.h"
 #include "engine/fusion/kinect_fusion.h"
+#include "engine/fusion/measured_fill.h"
 #include "engine/fusion/tsdf_volume.h"
 #include "widgets/log_widget.h"
 #include "widgets/task_runner.h"
@@ -241,6 +246,10 @@ bool LiveScanRunPage::start() {
         QElapsedTimer clock;
         clock.start();
         const int total = simulation.frameCount();
+        // Every keep_every-th fused frame's depth and pose (about 300 frames
+        // at most) for the measured hole filling after the loop.
+        const int keep_every = std::max(1, (total + 299) / 300);
+        std::vector<std::pair<DepthImage, Pose>> kept;
         int done = 0;
         std::optional<double> previous_t;  // the last frame given a hardware pose
         while (auto frame = camera.next()) {
@@ -265,6 +274,8 @@ bool LiveScanRunPage::start() {
           const fusion::FrameResult r =
               kf.processFrame(frame->depth, hw.pose, frame->index, hw.motion_sigma, hw.sigma);
           if (hw.pose) previous_t = frame->t;
+          if (r.record.state != TrackingState::Rejected && done % keep_every == 0)
+            kept.emplace_back(frame->depth, r.pose);
           const std::optional<Pose>& hardware_pose = hw.pose;
           ++done;
           ScanFrameLog entry;
@@ -315,7 +326,18 @@ bool LiveScanRunPage::start() {
         }
         progress.report(0.95, "extracting the mesh");
         result.mesh = std::make_shared<TriangleMesh>(
-            fusion::extractMesh(kf.volume(), progress.sub(0.95, 1.0)));
+            fusion::extractMesh(kf.volume(), progress.sub(0.95, 0.97)));
+        std::size_t next = 0;
+        fusion::fillMeasuredHoles(
+            *result.mesh, params.fill, fusion::PinholeF::from(camera.intrinsics()),
+            [&](fusion::DepthMap& depth, Pose& T) {
+              if (next == kept.size()) return false;
+              fusion::depthToMetres(kept[next].first, depth);
+              T = kept[next].second;
+              ++next;
+              return true;
+            },
+            static_cast<int>(kept.size()), progress.sub(0.97, 1.0));
         if (result.mesh->empty())
           throw InputError(std::string("scan"), "the fused volume holds no surface");
         return result;

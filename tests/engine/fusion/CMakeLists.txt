@@ -7,7 +7,7 @@ set(fusion_test_sources
   kinect_fusion_test.cpp
 )
 if(TARGET headscan::engine_meshing)
-  list(APPEND fusion_test_sources tsdf_mesh_test.cpp surface_accuracy_test.cpp)
+  list(APPEND fusion_test_sources measured_fill_test.cpp tsdf_mesh_test.cpp surface_accuracy_test.cpp)
 endif()
 if(TARGET headscan::engine_session AND EXISTS ${PROJECT_SOURCE_DIR}/engine/robot/CMakeLists.txt)
   list(APPEND fusion_test_sources hardware_pose_test.cpp support_plane_test.cpp)

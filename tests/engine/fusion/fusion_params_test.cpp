@@ -20,6 +20,10 @@ TEST(FusionParams, DefaultsAreTheIssueAndTheMeasuredPoseFusion) {
   EXPECT_TRUE(p.pose.use_hardware);
   EXPECT_TRUE(p.pose.prior_in_icp);
   EXPECT_DOUBLE_EQ(p.pose.hardware_weight, 0.0);
+  // Holes closed where measured, up to a crown's size, within the sensor's
+  // 75-degree limit (docs/fusion.md, "Measured hole filling").
+  EXPECT_DOUBLE_EQ(p.fill.max_hole_m, 0.12);
+  EXPECT_DOUBLE_EQ(p.fill.max_incidence_deg, 75.0);
   // 256^3 voxels of 4 bytes: 64 MiB, within the 150 MB budget.
   EXPECT_LE(256.0 * 256 * 256 * 4, 150e6);
 }
@@ -40,6 +44,10 @@ TEST(FusionParams, RoundTripsThroughJson) {
   p.filter.edge_keep_near = 0.5;
   p.filter.edge_near_min_gap = 2.5;
   p.filter.edge_near_weight = 0.5;
+  p.fill.max_hole_m = 0.05;
+  p.fill.tolerance_m = 0.003;
+  p.fill.max_incidence_deg = 70;
+  p.fill.min_frames = 2;
   const FusionParams q = FusionParams::fromJson(p.toJson(), "test");
   EXPECT_EQ(q.toJson(), p.toJson());
   EXPECT_TRUE(q.volume.origin_m.isApprox(p.volume.origin_m));
@@ -81,6 +89,15 @@ TEST(FusionParams, BadFieldsNameTheField) {
   for (const double w : {0.0, 1.5})
     expectRejected({{"filter", {{"edge_near_weight", w}}}}, "--params",
                    {"filter.edge_near_weight"});
+  for (const double m : {-0.01, 2.0})
+    expectRejected({{"fill", {{"max_hole_m", m}}}}, "--params", {"fill.max_hole_m"});
+  expectRejected({{"fill", {{"tolerance_m", 0}}}}, "--params", {"fill.tolerance_m"});
+  for (const double a : {0.0, 91.0})
+    expectRejected({{"fill", {{"max_incidence_deg", a}}}}, "--params", {"fill.max_incidence_deg"});
+  expectRejected({{"fill", {{"min_frames", 0}}}}, "--params", {"fill.min_frames"});
+  // 0 turns the filling off and is valid.
+  EXPECT_EQ(FusionParams::fromJson({{"fill", {{"max_hole_m", 0}}}}, "--params").fill.max_hole_m,
+            0.0);
 }
 
 }  // namespace
