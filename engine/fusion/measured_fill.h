@@ -34,7 +34,8 @@ class FaceMeasurements {
   FaceMeasurements(const TriangleMesh& mesh, std::size_t first_face, const MeshFillParams& params);
 
   /// One frame: depth in metres along the camera's z (0: no return) seen
-  /// with intrinsics `K` from T_world_camera.
+  /// with intrinsics `K` from T_world_camera. A depth map of another size
+  /// than K's measures nothing.
   void addFrame(const DepthMap& depth, const PinholeF& K, const Pose& T_world_camera);
 
   /// Frames that measured face `face` (an index into the mesh, at least

@@ -278,7 +278,12 @@ ReconstructionResult reconstructSession(
     const double done = static_cast<double>(frames) / (frames + 2);
     const double meshed = static_cast<double>(frames + 1) / (frames + 2);
     out.mesh = extractMesh(kf.volume(), progress.sub(done, meshed));
-    out.fill = fillSessionHoles(out.mesh, session, out.poses, params, progress.sub(meshed, 1.0));
+    // Rejected frames carry a stand-in pose (the model's or the first): no
+    // measurement at it.
+    std::map<int, Pose> fused = out.poses;
+    for (const TrackingRecord& t : out.tracking)
+      if (t.state == TrackingState::Rejected) fused.erase(t.frame);
+    out.fill = fillSessionHoles(out.mesh, session, fused, params, progress.sub(meshed, 1.0));
   }
   return out;
 }
