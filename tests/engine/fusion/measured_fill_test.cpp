@@ -47,19 +47,6 @@ DepthMap sphereDepth(const PinholeF& K, const Pose& T_wc, const Eigen::Vector3d&
   return d;
 }
 
-// A camera at `eye` looking at `target` (z forward, y down, world z up).
-Pose lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Pose T = Pose::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 TEST(FaceMeasurements, CountsFramesWhoseDepthMeetsTheFace) {
   // Two faces of a wall 1 m in front of the camera, facing it.
   TriangleMesh m;
@@ -93,7 +80,7 @@ TEST(FaceMeasurements, CountsFramesWhoseDepthMeetsTheFace) {
   for (const double deg : {80.0, 70.0}) {
     const double a = deg * M_PI / 180;
     const Eigen::Vector3d eye(std::sin(a), 0, 1 - std::cos(a));
-    const Pose T = lookAt(eye, Eigen::Vector3d(0, 0, 1));
+    const Pose T = lookAt(eye, Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::UnitZ());
     const Eigen::Vector3d c_cam = T.inverse() * Eigen::Vector3d(-0.1 / 3, -0.1 / 3, 1);
     for (float& z : wall.data)
       z = static_cast<float>(c_cam.z());
@@ -135,7 +122,8 @@ TEST(FillMeasuredHoles, ClosesTheSeenHoleAndNotTheUnseenOne) {
   std::vector<Pose> cams;
   for (int k = -4; k <= 4; ++k) {
     const double a = -M_PI / 2 + k * 0.12;
-    cams.push_back(lookAt(centre + Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), centre));
+    cams.push_back(lookAt(centre + Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), centre,
+                          Eigen::Vector3d::UnitZ()));
   }
   std::size_t next = 0;
   const auto frames = [&](DepthMap& d, Pose& T) {
