@@ -40,7 +40,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -216,6 +215,7 @@ void diagnose(const Session& s, const Options& opt) {
   std::vector<DepthImage> depth(static_cast<std::size_t>(frames));
   std::vector<Pose> pose(static_cast<std::size_t>(frames), Pose::Identity());
   std::vector<char> have(static_cast<std::size_t>(frames), 0);
+  std::vector<char> fused(static_cast<std::size_t>(frames), 0);
   for (int i = 0; i < frames; ++i) {
     const auto gt = s.groundTruthPose(s.frame(i).index);
     if (!gt) continue;
@@ -232,13 +232,24 @@ void diagnose(const Session& s, const Options& opt) {
     volume.integrate(kept, cam, *gt, near_only ? &strict : nullptr,
                      static_cast<float>(params.filter.edge_near_weight));
     cpu.push_back(cpuMs() - c0);
+    fused[i] = 1;
   }
   TriangleMesh mesh = fusion::extractMesh(volume);
-  // The reconstruction's last step, as reconstructSession takes it.
-  std::map<int, Pose> at;
-  for (int i = 0; i < frames; ++i)
-    if (have[i]) at[s.frame(i).index] = pose[i];
-  const fusion::MeshFillReport fill = fusion::fillSessionHoles(mesh, s, at, params);
+  // The reconstruction's last step, as reconstructSession takes it, on the
+  // frames already in memory.
+  int next = 0;
+  const auto fusedFrame = [&](fusion::DepthMap& d, Pose& T) {
+    for (; next < frames; ++next)
+      if (fused[next]) {
+        fusion::depthToMetres(depth[next], d);
+        T = pose[next++];
+        return true;
+      }
+    return false;
+  };
+  const int fused_count = static_cast<int>(std::count(fused.begin(), fused.end(), 1));
+  const fusion::MeshFillReport fill =
+      fusion::fillMeasuredHoles(mesh, params.fill, cam, fusedFrame, fused_count);
   const TriangleMesh subject = readMesh(s.groundTruthSubjectMesh());
   const TriangleMesh visible = readMesh(s.groundTruthVisibleMesh());
   const AxisBox box = fusion::volumeBox(params.volume);

@@ -164,6 +164,42 @@ FusionParams placeVolume(const Session& session, FusionParams params, const Pose
   return params;
 }
 
+namespace {
+
+// The reconstruction's last step (measured_fill.h) over the session's frames
+// at `poses` (by frame index; the fused frames only), read again one at a
+// time so that no depth is held through the fusion.
+MeshFillReport fillSessionHoles(TriangleMesh& mesh, const Session& session,
+                                const std::map<int, Pose>& poses, const MeshFillParams& fill,
+                                const Progress& progress) {
+  const CameraIntrinsics& K = session.manifest().intrinsics;
+  int next = 0;
+  const int n = session.frameCount();
+  // The raw depth (range limits only): the edge filter's dropped rims are
+  // the measurements the patches stand in for.
+  const auto nextFrame = [&](DepthMap& depth, Pose& T) {
+    for (; next < n; ++next) {
+      const auto it = poses.find(session.frame(next).index);
+      if (it == poses.end()) continue;
+      DepthImage raw;
+      try {
+        raw = session.loadDepth(next);
+      } catch (const InputError&) {
+        continue;  // the fusion reported it as rejected
+      }
+      depthToMetres(raw, depth);
+      T = it->second;
+      ++next;
+      return true;
+    }
+    return false;
+  };
+  return fillMeasuredHoles(mesh, fill, PinholeF::from(K), nextFrame, static_cast<int>(poses.size()),
+                           progress);
+}
+
+}  // namespace
+
 ReconstructionResult reconstructSession(
     const Session& session, const ReconstructionOptions& options, const Progress& progress,
     const std::function<void(int, const FrameResult&)>& on_frame) {
@@ -283,39 +319,9 @@ ReconstructionResult reconstructSession(
     std::map<int, Pose> fused = out.poses;
     for (const TrackingRecord& t : out.tracking)
       if (t.state == TrackingState::Rejected) fused.erase(t.frame);
-    out.fill = fillSessionHoles(out.mesh, session, fused, params, progress.sub(meshed, 1.0));
+    out.fill = fillSessionHoles(out.mesh, session, fused, params.fill, progress.sub(meshed, 1.0));
   }
   return out;
-}
-
-MeshFillReport fillSessionHoles(TriangleMesh& mesh, const Session& session,
-                                const std::map<int, Pose>& poses, const FusionParams& params,
-                                const Progress& progress) {
-  const CameraIntrinsics& K = session.manifest().intrinsics;
-  int next = 0;
-  const int n = session.frameCount();
-  // The raw depth (range limits only): the edge filter's dropped rims are
-  // the measurements the patches stand in for.
-  const auto nextFrame = [&](DepthMap& depth, Pose& T) {
-    for (; next < n; ++next) {
-      const auto it = poses.find(session.frame(next).index);
-      if (it == poses.end()) continue;
-      DepthImage raw;
-      try {
-        raw = session.loadDepth(next);
-      } catch (const InputError&) {
-        continue;  // reported as rejected by the fusion already
-      }
-      if (!frameRejectionReason(raw, K, params.loss.min_valid_fraction).empty()) continue;
-      depthToMetres(raw, depth);
-      T = it->second;
-      ++next;
-      return true;
-    }
-    return false;
-  };
-  return fillMeasuredHoles(mesh, params.fill, PinholeF::from(K), nextFrame,
-                           static_cast<int>(poses.size()), progress);
 }
 
 namespace {

@@ -54,16 +54,6 @@ struct ReconstructionResult {
   MeshFillReport fill;
 };
 
-/// The reconstruction's last step, on its mesh: the holes up to
-/// params.fill.max_hole_m closed where the session's frames, at `poses` (by
-/// frame index; frames without one are left out, as are unreadable and
-/// rejected ones), measured surface (measured_fill.h). reconstructSession
-/// calls it; the floor bench calls it with ground-truth poses.
-/// @throws Cancelled when `progress` is cancelled.
-MeshFillReport fillSessionHoles(TriangleMesh& mesh, const Session& session,
-                                const std::map<int, Pose>& poses, const FusionParams& params,
-                                const Progress& progress = Progress());
-
 /// The hardware pose's options for a session as `reconstructSession` takes
 /// them: odometry and IMU as `params.pose.use_hardware` says, and the camera's
 /// up measured from the level support in `params.pose.camera_up_frames`
