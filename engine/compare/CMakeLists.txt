@@ -4,6 +4,7 @@ headscan_engine_stage(compare
   SOURCES
     sampling.cpp
     distance.cpp
+    hausdorff.cpp
     alignment.cpp
     colormap.cpp
   DEPS headscan::engine_core
