@@ -46,6 +46,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/compare/distance.h"
+#include "engine/compare/hausdorff.h"
 #include "engine/compare/sampling.h"
 #include "engine/core/error.h"
 #include "engine/fusion/depth_pyramid.h"
@@ -327,8 +328,10 @@ void diagnose(const Session& s, const Options& opt) {
     all.push_back(w);
   }
   {
-    // The replica's own figures (same cut and sampling as surfaceAccuracy,
-    // plus --support-cut): equal to the metric's without the cut.
+    // The replica's own figures (same cut, sampling and exact maxima as
+    // surfaceAccuracy, plus --support-cut): equal to the metric's without
+    // the cut. Mean and RMS over the face samples; each direction's
+    // farthest point joins the samples, so the diagnosis sees it.
     double sum = 0, sq = 0, mx = 0;
     for (const Worst& w : all) {
       sum += w.dist;
@@ -336,6 +339,29 @@ void diagnose(const Session& s, const Options& opt) {
       mx = std::max(mx, w.dist);
     }
     const double n = static_cast<double>(all.size());
+    const compare::DirectedHausdorff to_truth = compare::directedHausdorff(near, seen, 1e-5);
+    const compare::DirectedHausdorff to_recon = compare::directedHausdorff(seen, near, 1e-5);
+    {
+      Worst w;
+      w.recon_side = true;
+      w.dist = to_truth.distance;
+      w.sample = to_truth.where;
+      const auto hs = subject_index.closest(to_truth.where);
+      w.to_subject_mm = 1e3 * hs.distance;
+      w.truth = hs.point;
+      w.normal = hs.normal;
+      all.push_back(w);
+    }
+    {
+      Worst w;
+      w.dist = to_recon.distance;
+      w.sample = to_recon.where;
+      w.truth = to_recon.where;
+      w.normal = seen_index.closest(to_recon.where).normal;
+      w.to_subject_mm = 0;
+      all.push_back(w);
+    }
+    mx = std::max({mx, to_truth.distance, to_recon.distance});
     std::printf("replica%s: mean / RMS / max %.3f / %.3f / %.2f mm\n",
                 opt.support_cut_m >= 0 ? " without the support" : "", 1e3 * sum / n,
                 1e3 * std::sqrt(sq / n), 1e3 * mx);

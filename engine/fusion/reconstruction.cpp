@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "engine/compare/distance.h"
+#include "engine/compare/hausdorff.h"
 #include "engine/compare/sampling.h"
 #include "engine/core/error.h"
 #include "engine/fusion/depth_pyramid.h"
@@ -14,6 +15,10 @@
 
 namespace headscan::fusion {
 namespace {
+
+// The largest distances are found to within this (metres): a hundredth of
+// the figures' last printed digit.
+constexpr double kMaxTolerance = 1e-5;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -452,6 +457,9 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
     throw InputError(std::string("reconstruction"), "nothing of it lies near the subject");
   if (seen.empty())
     throw InputError(std::string("groundtruth/visible.ply"), "nothing of it lies in the volume");
+  // Mean and RMS over area-uniform samples, each direction weighted by its
+  // samples; the largest distances searched exactly (hausdorff.h): the
+  // largest of the samples fell short of them by up to 0.8 mm.
   compare::DistanceParams dp;
   dp.per_vertex = false;
   dp.sampling.method = compare::Sampling::Face;
@@ -465,23 +473,16 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
   acc.mean_m = (ab.mean * ab.samples + ba.mean * ba.samples) / acc.samples;
   acc.rms_m =
       std::sqrt((ab.rms * ab.rms * ab.samples + ba.rms * ba.rms * ba.samples) / acc.samples);
-  acc.max_m = c.hausdorff;
-  acc.max_reconstruction_to_truth_m = ab.max;
-  acc.max_truth_to_reconstruction_m = ba.max;
   acc.mean_reconstruction_to_truth_m = ab.mean;
   acc.mean_truth_to_reconstruction_m = ba.mean;
-  // The samples again (same parameters and seed as the comparison) to say
-  // where the worst one lies.
-  const bool worst_ab = ab.max >= ba.max;
-  const compare::SurfaceSamples samples =
-      compare::sampleSurface(worst_ab ? near : seen, dp.sampling);
-  const std::vector<float>& d = worst_ab ? c.a_to_b.distances : c.b_to_a.distances;
-  float best = -1;
-  for (std::size_t i = 0; i < d.size() && i < samples.points.size(); ++i)
-    if (std::isfinite(d[i]) && d[i] > best) {
-      best = d[i];
-      acc.worst_point_m = samples.points[i];
-    }
+  const compare::DirectedHausdorff to_truth = compare::directedHausdorff(near, seen, kMaxTolerance);
+  const compare::DirectedHausdorff to_reconstruction =
+      compare::directedHausdorff(seen, near, kMaxTolerance);
+  acc.max_reconstruction_to_truth_m = to_truth.distance;
+  acc.max_truth_to_reconstruction_m = to_reconstruction.distance;
+  const bool worst_ab = to_truth.distance >= to_reconstruction.distance;
+  acc.max_m = worst_ab ? to_truth.distance : to_reconstruction.distance;
+  acc.worst_point_m = worst_ab ? to_truth.where : to_reconstruction.where;
   return acc;
 }
 

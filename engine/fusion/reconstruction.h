@@ -98,7 +98,10 @@ Pose trajectoryAlignment(const std::map<int, Pose>& estimated, const Session& se
 struct SurfaceAccuracy {
   double mean_m = 0;  // two-sided: over the samples of both directions
   double rms_m = 0;
-  double max_m = 0;  // the Hausdorff distance
+  /// The Hausdorff distance: the larger of the two directions' maxima,
+  /// each searched over every point of its side to within 0.01 mm
+  /// (compare::directedHausdorff), not the largest of the samples.
+  double max_m = 0;
   std::size_t samples = 0;
   /// Each direction alone (where the error comes from): reconstruction to
   /// ground truth (extra or misplaced surface), ground truth to
@@ -118,7 +121,8 @@ TriangleMesh cutMesh(const TriangleMesh& m, const std::vector<char>& keep);
 
 /// Two-sided distance between the reconstruction near the subject (within
 /// `near_m` of `subject`) and the subject's seen surface `visible`, with the
-/// comparison engine (exact closest points, 200k face samples each way).
+/// comparison engine: exact closest points; mean and RMS over 200k
+/// area-uniform face samples each way, the maxima searched exactly.
 /// Both are cut to the same box, `region` (the volume, in the
 /// reconstruction's frame) shrunk by 1 cm, so that neither the volume's
 /// border nor surface outside it counts. `T_truth_reconstruction` maps the

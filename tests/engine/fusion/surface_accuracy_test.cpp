@@ -1,5 +1,5 @@
-// The accuracy metric's support cut: a table ring round the subject's base
-// is not the subject.
+// The accuracy metric's support cut (a table ring round the subject's base
+// is not the subject) and its maximum (the farthest point, not sample).
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -68,6 +68,28 @@ TEST(SurfaceAccuracy, SupportCutIsAHeightInTheGroundTruthsWorld) {
       surfaceAccuracy(s.reconstruction, s.subject, s.subject, s.region, 0.02, T_truth_rec, 0.75);
   EXPECT_NEAR(acc.mean_m, 0.0005, 0.0001);
   EXPECT_LT(acc.max_m, 0.0035);
+}
+
+TEST(SurfaceAccuracy, MaxIsTheFarthestPointNotTheFarthestSample) {
+  // One vertex of the 0.5 mm too large ball pushed 4 mm further out: its six
+  // faces hold under 0.01 % of the area, so few of the 200k samples land near
+  // its tip, but the max is the tip, in both the total and its direction.
+  Scene s = ballOnTable();
+  TriangleMesh ball = icosphere(5, 0.0805, Vec3d(0, 0, 0.83));
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < ball.vertices.size(); ++i)
+    if (ball.vertices[i].z() > ball.vertices[top].z()) top = i;
+  const Vec3d c(0, 0, 0.83);
+  const Vec3d tip = c + (ball.vertices[top].cast<double>() - c).normalized() * 0.0845;
+  ball.vertices[top] = tip.cast<float>();
+  const SurfaceAccuracy acc =
+      surfaceAccuracy(ball, s.subject, s.subject, s.region, 0.02, Pose::Identity(), 0.75);
+  // The tip lies 4.5 mm out from the ball of radius 8 cm, less the chord's
+  // sag of the subject's faces there (under 0.05 mm).
+  EXPECT_NEAR(acc.max_m, 0.0045, 0.00006);
+  EXPECT_EQ(acc.max_m, acc.max_reconstruction_to_truth_m);
+  EXPECT_LT((acc.worst_point_m - tip).norm(), 1e-6);
+  EXPECT_NEAR(acc.mean_m, 0.0005, 0.0001);
 }
 
 }  // namespace
