@@ -6,12 +6,14 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/verb.h"
 #include "app/report/compare_report.h"
 #include "engine/compare/alignment.h"
 #include "engine/compare/distance.h"
+#include "engine/compare/hausdorff.h"
 #include "engine/core/error.h"
 #include "engine/io/mesh_io.h"
 
@@ -81,6 +83,9 @@ class CompareVerb : public Verb {
         ->capture_default_str();
     command.add_flag("--signed", signed_,
                      "Signed per-vertex distances (outside positive) when B is closed");
+    command.add_flag("--exact-max", exact_max_,
+                     "Also search each direction's largest distance over every point of the "
+                     "sampled surface, to 0.01 mm (the samples' max only bounds it from below)");
     command.add_flag("--one-way", one_way_,
                      "Only A to B (what one MeshLab Hausdorff run computes)");
     command.add_option("--trim", trim_, "ICP: fraction of closest pairs kept each step, (0, 1]")
@@ -145,6 +150,24 @@ class CompareVerb : public Verb {
     options.requested_samples = samples_;
     options.up_axis = up_.empty() ? 0 : up_[0];
     nlohmann::json j = report::comparisonJson(result, aligned ? &*aligned : nullptr, options);
+    std::optional<compare::DirectedHausdorff> exact_ab, exact_ba;
+    if (exact_max_) {
+      // 0.01 mm in the inputs' units; MaxDist does not apply to a maximum.
+      const double tolerance = 0.01 / mm;
+      exact_ab = compare::directedHausdorff(a, b, tolerance);
+      if (!one_way_) exact_ba = compare::directedHausdorff(b, a, tolerance);
+      const double h = std::max(exact_ab->distance, exact_ba ? exact_ba->distance : 0.0);
+      auto where = [](const compare::DirectedHausdorff& d) {
+        return nlohmann::json::array({d.where.x(), d.where.y(), d.where.z()});
+      };
+      j["exact_max"] = {{"a_to_b", exact_ab->distance},
+                        {"a_to_b_at", where(*exact_ab)},
+                        {"b_to_a", exact_ba ? nlohmann::json(exact_ba->distance) : nullptr},
+                        {"b_to_a_at", exact_ba ? where(*exact_ba) : nullptr},
+                        {"hausdorff", h},
+                        {"tolerance", tolerance},
+                        {"mm", {{"hausdorff", h * mm}, {"tolerance", 0.01}}}};
+    }
     if (!report_.empty()) {
       const report::ReportFiles files = report::writeCompareReport(
           report_, a, result, aligned ? &*aligned : nullptr, options, Progress(&console, 0.9, 1.0));
@@ -185,6 +208,11 @@ class CompareVerb : public Verb {
     console.text("Hausdorff " + fixed(result.hausdorff * mm, 4) + " mm (" +
                  fixed(pc(result.hausdorff), 3) + "% of A's bounding-box diagonal, " +
                  fixed(diag * mm, 2) + " mm)");
+    if (exact_ab) {
+      std::string text = "exact max: A->B " + fixed(exact_ab->distance * mm, 4) + " mm";
+      if (exact_ba) text += ", B->A " + fixed(exact_ba->distance * mm, 4) + " mm";
+      console.text(text + " (to 0.01 mm)");
+    }
     if (!report_.empty())
       console.text("report: " + (std::filesystem::path(report_) / "report.html").string());
     return 0;
@@ -198,7 +226,7 @@ class CompareVerb : public Verb {
   std::uint64_t seed_ = 0;
   double max_dist_ = 0.0;
   double trim_ = 0.9;
-  bool align_ = false, scale_ = false, signed_ = false, one_way_ = false;
+  bool align_ = false, scale_ = false, signed_ = false, one_way_ = false, exact_max_ = false;
 };
 
 }  // namespace

@@ -58,6 +58,38 @@ TEST(CliCompare, JsonHasBothDirectionsHausdorffAndTheDiagonal) {
   EXPECT_TRUE(j.at("alignment").is_null());
 }
 
+TEST(CliCompare, ExactMaxFindsTheChordsSagThatVertexSamplesMiss) {
+  // A coarse sphere's vertices lie on the fine one, so vertex samples see no
+  // distance; the farthest points are where its faces sag inside, by
+  // r - (the distance of the face's plane from the centre).
+  const auto dir = test::scratchDir("cli_compare_exact");
+  const TriangleMesh a = sphere(1, 0.1);
+  writeMesh(dir / "a.ply", a);
+  writeMesh(dir / "b.ply", sphere(6, 0.1));
+  double sag = 0;
+  for (const Vec3i& f : a.faces) {
+    const Eigen::Vector3d p0 = a.vertices[f[0]].cast<double>(),
+                          p1 = a.vertices[f[1]].cast<double>(),
+                          p2 = a.vertices[f[2]].cast<double>();
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized();
+    sag = std::max(sag, 0.1 - std::fabs(n.dot(p0)));
+  }
+  const auto r =
+      test::runCli(command(dir / "a.ply", dir / "b.ply", "--exact-max --units m --json -q"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& e = j.at("exact_max");
+  // The fine sphere's own chords lie within 0.01 mm of the true one.
+  EXPECT_NEAR(e.at("a_to_b").get<double>(), sag, 2e-5);
+  EXPECT_LT(j.at("a_to_b").at("max").get<double>(), 0.1 * sag);
+  EXPECT_GE(e.at("hausdorff").get<double>(), e.at("b_to_a").get<double>());
+  EXPECT_NEAR(e.at("mm").at("hausdorff").get<double>(), 1000 * e.at("hausdorff").get<double>(),
+              1e-9);
+  const auto text = test::runCli(command(dir / "a.ply", dir / "b.ply", "--exact-max"));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("exact max: A->B"), std::string::npos) << text.out;
+}
+
 TEST(CliCompare, OneWayFaceSamplingHonoursTheSampleCount) {
   const auto dir = test::scratchDir("cli_compare_oneway");
   writeMesh(dir / "a.ply", sphere(3, 1.0));
