@@ -637,6 +637,14 @@
         <source>&lt; %1 %</source>
         <translation>&lt; %1 %</translation>
     </message>
+    <message>
+        <source>Hausdorff, every point (to 0.01 mm)</source>
+        <translation>Hausdorff, en tout point (à 0,01 mm)</translation>
+    </message>
+    <message>
+        <source>The largest distance over every point of the surfaces, searched to 0.01 mm. The samples&apos; maximum above can only fall short of it.</source>
+        <translation>La plus grande distance sur tous les points des surfaces, cherchée à 0,01 mm près. Le maximum des échantillons ci-dessus ne peut que lui être inférieur.</translation>
+    </message>
 </context>
 <context>
     <name>HausdorffWizard</name>
@@ -1666,6 +1674,10 @@
     <message>
         <source>%1 × %2 × %3 mm</source>
         <translation>%1 × %2 × %3 mm</translation>
+    </message>
+    <message>
+        <source>Hausdorff, every point</source>
+        <translation>Hausdorff, en tout point</translation>
     </message>
 </context>
 <context>

@@ -631,6 +631,14 @@
         <source>&lt; %1 %</source>
         <translation>&lt; %1%</translation>
     </message>
+    <message>
+        <source>Hausdorff, every point (to 0.01 mm)</source>
+        <translation>豪斯多夫距离，全部点（精确到 0.01 mm）</translation>
+    </message>
+    <message>
+        <source>The largest distance over every point of the surfaces, searched to 0.01 mm. The samples&apos; maximum above can only fall short of it.</source>
+        <translation>曲面上所有点的最大距离，搜索精度 0.01 mm。上面的采样最大值只会小于或等于它。</translation>
+    </message>
 </context>
 <context>
     <name>HausdorffWizard</name>
@@ -1655,6 +1663,10 @@
     <message>
         <source>%1 × %2 × %3 mm</source>
         <translation>%1 × %2 × %3 毫米</translation>
+    </message>
+    <message>
+        <source>Hausdorff, every point</source>
+        <translation>豪斯多夫距离，全部点</translation>
     </message>
 </context>
 <context>

@@ -23,8 +23,9 @@ QString layerKindName(LayerKind kind);
 /// The figures of a comparison, kept with its coloured mesh so the panels
 /// can show them again without recomputing. Distances in millimetres.
 struct ComparisonFigures {
-  QString reference;  // name of the reference layer (B)
-  double hausdorff_mm = 0;
+  QString reference;                     // name of the reference layer (B)
+  double hausdorff_mm = 0;               // the samples' maximum, as MeshLab
+  double hausdorff_every_point_mm = -1;  // the farthest point, to 0.01 mm; -1 unknown
   double a_to_b_min_mm = 0, a_to_b_max_mm = 0, a_to_b_mean_mm = 0, a_to_b_rms_mm = 0;
   double b_to_a_min_mm = 0, b_to_a_max_mm = 0, b_to_a_mean_mm = 0, b_to_a_rms_mm = 0;
   double colour_lo_mm = 0, colour_hi_mm = 1;  // the colour bar's range

@@ -146,6 +146,9 @@ void PropertiesPanel::showLayer(int id) {
     setRow(QStringLiteral("reference"), tr("Reference"), c->reference);
     setRow(QStringLiteral("hausdorff"), tr("Hausdorff distance"),
            tr("%1 mm").arg(QLocale().toString(c->hausdorff_mm, 'f', 3)));
+    if (c->hausdorff_every_point_mm >= 0)
+      setRow(QStringLiteral("hausdorff_every_point"), tr("Hausdorff, every point"),
+             tr("%1 mm").arg(QLocale().toString(c->hausdorff_every_point_mm, 'f', 3)));
     setRow(QStringLiteral("mean"), tr("Mean (A → B)"),
            tr("%1 mm").arg(QLocale().toString(c->a_to_b_mean_mm, 'f', 3)));
     setRow(QStringLiteral("rms"), tr("RMS (A → B)"),

@@ -144,7 +144,9 @@ class HausdorffWizardTest : public QObject {
     QVERIFY(test::waitIdle(result->tasks()));
     QVERIFY(result->isComplete());
     QTableWidget* t = result->table();
-    QCOMPARE(t->rowCount(), 4);  // both directions, Hausdorff, Hausdorff as % of the diagonal
+    // Both directions, Hausdorff, Hausdorff as % of the diagonal, Hausdorff
+    // over every point.
+    QCOMPARE(t->rowCount(), 5);
     QCOMPARE(result->tableAxis().unit(), QStringLiteral("mm"));
     // 5 mm on a diagonal of 2 x 100 mm x sqrt(3): about 1.44 %.
     QVERIFY2(
@@ -158,6 +160,10 @@ class HausdorffWizardTest : public QObject {
     QVERIFY2(std::abs(cell(t, 0, 2) - 5.0) < sag_mm + 0.01, qPrintable(t->item(0, 2)->text()));
     QVERIFY(std::abs(cell(t, 0, 1) - 5.0) < sag_mm + 0.01);
     QVERIFY(std::abs(cell(t, 2, 2) - 5.0) < sag_mm + 0.01);  // Hausdorff
+    // The farthest point: never short of the samples' farthest (beyond the
+    // 0.01 mm it is searched to) and still within the chord sag of 5 mm.
+    QVERIFY2(cell(t, 4, 2) >= cell(t, 2, 2) - 0.011, qPrintable(t->item(4, 2)->text()));
+    QVERIFY(std::abs(cell(t, 4, 2) - 5.0) < sag_mm + 0.01);
     QVERIFY(result->colourBar()->hi() > 4.0 && result->colourBar()->hi() < 5.5);
 
     // The command line gives the same figures for the same meshes.
@@ -166,7 +172,7 @@ class HausdorffWizardTest : public QObject {
     writeMesh(inner, *doc_.find(a)->mesh);
     writeMesh(outer, *doc_.find(b)->mesh);
     const auto cli = test::runCli("compare '" + inner.string() + "' '" + outer.string() +
-                                  "' --units m --json -q");
+                                  "' --units m --exact-max --json -q");
     QVERIFY2(cli.exit_code == 0, cli.err.c_str());
     const auto j = nlohmann::json::parse(cli.out);
     auto r3 = [](double v) { return std::round(v * 1000) / 1000; };
@@ -174,6 +180,7 @@ class HausdorffWizardTest : public QObject {
     QCOMPARE(cell(t, 0, 3), r3(j["a_to_b"]["mm"]["mean"].get<double>()));
     QCOMPARE(cell(t, 0, 4), r3(j["a_to_b"]["mm"]["rms"].get<double>()));
     QCOMPARE(cell(t, 1, 2), r3(j["b_to_a"]["mm"]["max"].get<double>()));
+    QCOMPARE(cell(t, 4, 2), r3(j["exact_max"]["mm"]["hausdorff"].get<double>()));
     test::saveScreenshot(w, QStringLiteral("hausdorff-3-result-spheres"));
     w->reject();
   }

@@ -31,6 +31,11 @@
 
 namespace headscan::studio {
 
+double exactHausdorff(const HausdorffState& s) {
+  if (!s.exact_a_to_b) return -1;
+  return std::max(s.exact_a_to_b->distance, s.exact_b_to_a ? s.exact_b_to_a->distance : 0.0);
+}
+
 HausdorffResultPage::HausdorffResultPage(HausdorffWizard* wizard)
     : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Distances"));
@@ -120,8 +125,11 @@ bool HausdorffResultPage::compute() {
   auto b = s.b;
   if (!a || !b) return false;
   const compare::DistanceParams params = s.distance;
+  // 0.01 mm in the meshes' units.
+  const double tolerance = 0.01 / s.to_mm;
   struct Out {
     compare::ComparisonResult result;
+    std::optional<compare::DirectedHausdorff> exact_a_to_b, exact_b_to_a;
     std::shared_ptr<TriangleMesh> coloured;
     compare::ColourRange range;
   };
@@ -129,12 +137,17 @@ bool HausdorffResultPage::compute() {
   again_->setEnabled(false);
   export_->setEnabled(false);
   s.result.reset();
+  s.exact_a_to_b.reset();
+  s.exact_b_to_a.reset();
   table_->setRowCount(0);
   return tasks_->run<Out>(
       tr("Comparing"),
-      [a, b, params](const Progress& p) {
+      [a, b, params, tolerance](const Progress& p) {
         Out out;
-        out.result = compare::compareMeshes(*a, *b, params, p);
+        out.result = compare::compareMeshes(*a, *b, params, p.sub(0.0, 0.8));
+        out.exact_a_to_b = compare::directedHausdorff(*a, *b, tolerance, p.sub(0.8, 0.9));
+        if (params.both_directions)
+          out.exact_b_to_a = compare::directedHausdorff(*b, *a, tolerance, p.sub(0.9, 1.0));
         out.coloured = std::make_shared<TriangleMesh>(*a);
         out.range = compare::colourRange(out.result.vertex_distance_a);
         if (out.result.vertex_distance_a.size() == a->vertices.size())
@@ -144,6 +157,8 @@ bool HausdorffResultPage::compute() {
       [this](Out& out) {
         auto& st = wizard_->state();
         st.result = std::move(out.result);
+        st.exact_a_to_b = out.exact_a_to_b;
+        st.exact_b_to_a = out.exact_b_to_a;
         st.coloured = out.coloured;
         st.range = out.range;
         showResult();
@@ -167,8 +182,9 @@ void HausdorffResultPage::showResult() {
   const auto& h = r.a_to_b.histogram;
   histogram_->setData(h.counts, h.lower * k, h.bin_width * k, axis);
 
-  // The table's unit follows its largest figure (Hausdorff is the largest).
-  table_axis_ = DistanceAxis::forValue(r.hausdorff * k);
+  // The table's unit follows its largest figure (Hausdorff is the largest;
+  // over every point it is at least the samples').
+  table_axis_ = DistanceAxis::forValue(std::max(r.hausdorff, exactHausdorff(s)) * k);
   const QString u = table_axis_.unit();
   table_->setRowCount(0);
   table_->setHorizontalHeaderLabels({tr("Direction"), tr("Min (%1)").arg(u), tr("Max (%1)").arg(u),
@@ -215,6 +231,17 @@ void HausdorffResultPage::showResult() {
   pv->setData(Qt::UserRole, pct);
   pv->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   table_->setItem(row + 1, 2, pv);
+  if (const double exact = exactHausdorff(s); exact >= 0) {
+    // The sampled figures above are MeshLab's; this one is the farthest
+    // point itself, which a researcher quoting a maximum needs.
+    table_->insertRow(row + 2);
+    auto* en = new QTableWidgetItem(tr("Hausdorff, every point (to 0.01 mm)"));
+    en->setToolTip(
+        tr("The largest distance over every point of the surfaces, searched to "
+           "0.01 mm. The samples' maximum above can only fall short of it."));
+    table_->setItem(row + 2, 0, en);
+    table_->setItem(row + 2, 2, num(exact * k));
+  }
   table_->resizeColumnToContents(0);
   fitTableHeight();
 
@@ -271,6 +298,8 @@ bool HausdorffResultPage::exportReport(const QString& path) {
     o[QStringLiteral("a_to_b")] = stats(r.a_to_b.stats);
     if (s.distance.both_directions) o[QStringLiteral("b_to_a")] = stats(r.b_to_a.stats);
     o[QStringLiteral("hausdorff_mm")] = r.hausdorff * k;
+    if (const double exact = exactHausdorff(s); exact >= 0)
+      o[QStringLiteral("hausdorff_every_point_mm")] = exact * k;
     o[QStringLiteral("bbox_diagonal_a_mm")] = r.bbox_diagonal_a * k;
     o[QStringLiteral("bbox_diagonal_b_mm")] = r.bbox_diagonal_b * k;
     if (s.alignment) {
@@ -306,6 +335,8 @@ bool HausdorffResultPage::exportReport(const QString& path) {
     line(QStringLiteral("A->B"), r.a_to_b.stats);
     if (s.distance.both_directions) line(QStringLiteral("B->A"), r.b_to_a.stats);
     out << "hausdorff,," << QString::number(r.hausdorff * k, 'f', 6) << ",,,\n";
+    if (const double exact = exactHausdorff(s); exact >= 0)
+      out << "hausdorff_every_point,," << QString::number(exact * k, 'f', 6) << ",,,\n";
   }
   wizard_->context().log->info([path] { return tr("Comparison report written to %1").arg(path); });
   return true;

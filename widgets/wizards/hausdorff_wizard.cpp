@@ -53,6 +53,7 @@ void HausdorffWizard::accept() {
     const auto& r = *s.result;
     figures->reference = s.b_name;
     figures->hausdorff_mm = r.hausdorff * k;
+    figures->hausdorff_every_point_mm = exactHausdorff(s) >= 0 ? exactHausdorff(s) * k : -1;
     figures->a_to_b_min_mm = r.a_to_b.stats.min * k;
     figures->a_to_b_max_mm = r.a_to_b.stats.max * k;
     figures->a_to_b_mean_mm = r.a_to_b.stats.mean * k;

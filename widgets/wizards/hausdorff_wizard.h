@@ -12,6 +12,7 @@
 #include "engine/compare/alignment.h"
 #include "engine/compare/colormap.h"
 #include "engine/compare/distance.h"
+#include "engine/compare/hausdorff.h"
 #include "widgets/studio_context.h"
 
 namespace headscan::studio {
@@ -31,9 +32,16 @@ struct HausdorffState {
   std::optional<compare::AlignResult> alignment;  // none: compare as they are
   std::shared_ptr<const TriangleMesh> a_aligned;  // A after the alignment (or A)
   std::optional<compare::ComparisonResult> result;
+  /// Each direction's largest distance over every point, to 0.01 mm (the
+  /// samples' max only bounds it from below); B -> A only both ways.
+  std::optional<compare::DirectedHausdorff> exact_a_to_b, exact_b_to_a;
   std::shared_ptr<const TriangleMesh> coloured;  // A aligned, coloured by distance
   compare::ColourRange range;                    // of the colour map, mesh units
 };
+
+/// The larger of the two directions' exact maxima (mesh units); -1 before
+/// they are known.
+double exactHausdorff(const HausdorffState& s);
 
 class HausdorffWizard : public QWizard {
   Q_OBJECT
