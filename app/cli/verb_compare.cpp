@@ -149,25 +149,16 @@ class CompareVerb : public Verb {
     options.sampling = sampling_;
     options.requested_samples = samples_;
     options.up_axis = up_.empty() ? 0 : up_[0];
-    nlohmann::json j = report::comparisonJson(result, aligned ? &*aligned : nullptr, options);
-    std::optional<compare::DirectedHausdorff> exact_ab, exact_ba;
     if (exact_max_) {
       // 0.01 mm in the inputs' units; MaxDist does not apply to a maximum.
-      const double tolerance = 0.01 / mm;
-      exact_ab = compare::directedHausdorff(a, b, tolerance);
-      if (!one_way_) exact_ba = compare::directedHausdorff(b, a, tolerance);
-      const double h = std::max(exact_ab->distance, exact_ba ? exact_ba->distance : 0.0);
-      auto where = [](const compare::DirectedHausdorff& d) {
-        return nlohmann::json::array({d.where.x(), d.where.y(), d.where.z()});
-      };
-      j["exact_max"] = {{"a_to_b", exact_ab->distance},
-                        {"a_to_b_at", where(*exact_ab)},
-                        {"b_to_a", exact_ba ? nlohmann::json(exact_ba->distance) : nullptr},
-                        {"b_to_a_at", exact_ba ? where(*exact_ba) : nullptr},
-                        {"hausdorff", h},
-                        {"tolerance", tolerance},
-                        {"mm", {{"hausdorff", h * mm}, {"tolerance", 0.01}}}};
+      options.exact_tolerance = 0.01 / mm;
+      options.exact_a_to_b = compare::directedHausdorff(a, b, options.exact_tolerance);
+      if (!one_way_)
+        options.exact_b_to_a = compare::directedHausdorff(b, a, options.exact_tolerance);
     }
+    const std::optional<compare::DirectedHausdorff>& exact_ab = options.exact_a_to_b;
+    const std::optional<compare::DirectedHausdorff>& exact_ba = options.exact_b_to_a;
+    nlohmann::json j = report::comparisonJson(result, aligned ? &*aligned : nullptr, options);
     if (!report_.empty()) {
       const report::ReportFiles files = report::writeCompareReport(
           report_, a, result, aligned ? &*aligned : nullptr, options, Progress(&console, 0.9, 1.0));

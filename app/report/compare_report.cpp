@@ -180,6 +180,13 @@ std::string html(const json& j, const compare::ComparisonResult& r,
   s << "</table>\n<p>Two-sided Hausdorff distance: <b>" << fixed(r.hausdorff * mm, 3) << " mm</b> ("
     << fixed(diag > 0 ? 100.0 * r.hausdorff / diag : 0.0, 3)
     << " % of the diagonal). Sampling: " << htmlEscape(o.sampling) << ".</p>\n";
+  if (o.exact_a_to_b) {
+    s << "<p>Over every point, to " << fixed(o.exact_tolerance * mm, 3) << " mm: <b>"
+      << fixed(j["exact_max"]["hausdorff"].get<double>() * mm, 3) << " mm</b> (A &rarr; B "
+      << fixed(o.exact_a_to_b->distance * mm, 3) << " mm";
+    if (o.exact_b_to_a) s << ", B &rarr; A " << fixed(o.exact_b_to_a->distance * mm, 3) << " mm";
+    s << "; the samples' maximum can only fall short of it).</p>\n";
+  }
   if (j.contains("alignment") && !j["alignment"].is_null()) {
     const json& a = j["alignment"];
     s << "<h2>Alignment</h2><p>Coarse: " << a["coarse"].get<std::string>()
@@ -240,6 +247,20 @@ json comparisonJson(const compare::ComparisonResult& r, const compare::AlignResu
   j["signed_per_vertex"] = r.is_signed;
   j["alignment"] = align ? alignmentJson(*align) : json(nullptr);
   j["warnings"] = r.warnings;
+  if (o.exact_a_to_b) {
+    const auto& ab = *o.exact_a_to_b;
+    const double h = std::max(ab.distance, o.exact_b_to_a ? o.exact_b_to_a->distance : 0.0);
+    auto where = [](const compare::DirectedHausdorff& d) {
+      return json::array({d.where.x(), d.where.y(), d.where.z()});
+    };
+    j["exact_max"] = {{"a_to_b", ab.distance},
+                      {"a_to_b_at", where(ab)},
+                      {"b_to_a", o.exact_b_to_a ? json(o.exact_b_to_a->distance) : json(nullptr)},
+                      {"b_to_a_at", o.exact_b_to_a ? where(*o.exact_b_to_a) : json(nullptr)},
+                      {"hausdorff", h},
+                      {"tolerance", o.exact_tolerance},
+                      {"mm", {{"hausdorff", h * mm}, {"tolerance", o.exact_tolerance * mm}}}};
+  }
   return j;
 }
 

@@ -9,12 +9,14 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/compare/alignment.h"
 #include "engine/compare/colormap.h"
 #include "engine/compare/distance.h"
+#include "engine/compare/hausdorff.h"
 #include "engine/core/mesh.h"
 #include "engine/core/progress.h"
 
@@ -30,6 +32,10 @@ struct CompareReportOptions {
   int image_size = 1000;            // pixels, square views
   /// Which axis is up in the views: 'y', 'z', or 0 to guess (the taller of y and z).
   char up_axis = 0;
+  /// Each direction's largest distance over every point (compare --exact-max),
+  /// when searched; B -> A only both ways. In the JSON as "exact_max".
+  std::optional<compare::DirectedHausdorff> exact_a_to_b, exact_b_to_a;
+  double exact_tolerance = 0;  // inputs' units
 };
 
 /// Millimetres per unit of `units` ("mm" 1, "m" 1000). @throws InputError otherwise.

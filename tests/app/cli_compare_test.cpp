@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -85,9 +86,18 @@ TEST(CliCompare, ExactMaxFindsTheChordsSagThatVertexSamplesMiss) {
   EXPECT_GE(e.at("hausdorff").get<double>(), e.at("b_to_a").get<double>());
   EXPECT_NEAR(e.at("mm").at("hausdorff").get<double>(), 1000 * e.at("hausdorff").get<double>(),
               1e-9);
-  const auto text = test::runCli(command(dir / "a.ply", dir / "b.ply", "--exact-max"));
+  const auto text = test::runCli(
+      command(dir / "a.ply", dir / "b.ply", "--exact-max --report " + quoted(dir / "report")));
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("exact max: A->B"), std::string::npos) << text.out;
+  // The report's stats.json carries the same figures, and its page says so.
+  std::ifstream stats(dir / "report" / "stats.json");
+  const auto s = nlohmann::json::parse(stats);
+  EXPECT_DOUBLE_EQ(s.at("exact_max").at("hausdorff").get<double>(),
+                   e.at("hausdorff").get<double>());
+  std::ifstream page(dir / "report" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("Over every point"), std::string::npos);
 }
 
 TEST(CliCompare, OneWayFaceSamplingHonoursTheSampleCount) {
