@@ -135,8 +135,19 @@ class CompareVerb : public Verb {
       compare::applySimilarity(a, aligned->transform);
     }
     const auto t_align = clock::now();
-    const compare::ComparisonResult result = compare::compareMeshes(
-        a, b, params, Progress(&console, aligned ? 0.4 : 0.0, report_.empty() ? 1.0 : 0.9));
+    const double start = aligned ? 0.4 : 0.0, end = report_.empty() ? 1.0 : 0.9;
+    const double compared = exact_max_ ? start + 0.75 * (end - start) : end;
+    const compare::ComparisonResult result =
+        compare::compareMeshes(a, b, params, Progress(&console, start, compared));
+    // 0.01 mm in the inputs' units; MaxDist does not apply to a maximum.
+    const double tolerance = 0.01 / mm;
+    std::optional<compare::DirectedHausdorff> exact_ab, exact_ba;
+    if (exact_max_) {
+      const double half = one_way_ ? end : 0.5 * (compared + end);
+      exact_ab = compare::directedHausdorff(a, b, tolerance, Progress(&console, compared, half));
+      if (!one_way_)
+        exact_ba = compare::directedHausdorff(b, a, tolerance, Progress(&console, half, end));
+    }
     const auto t_compare = clock::now();
     console.finishProgress();
     for (const auto& w : result.warnings)
@@ -149,15 +160,9 @@ class CompareVerb : public Verb {
     options.sampling = sampling_;
     options.requested_samples = samples_;
     options.up_axis = up_.empty() ? 0 : up_[0];
-    if (exact_max_) {
-      // 0.01 mm in the inputs' units; MaxDist does not apply to a maximum.
-      options.exact_tolerance = 0.01 / mm;
-      options.exact_a_to_b = compare::directedHausdorff(a, b, options.exact_tolerance);
-      if (!one_way_)
-        options.exact_b_to_a = compare::directedHausdorff(b, a, options.exact_tolerance);
-    }
-    const std::optional<compare::DirectedHausdorff>& exact_ab = options.exact_a_to_b;
-    const std::optional<compare::DirectedHausdorff>& exact_ba = options.exact_b_to_a;
+    options.exact_a_to_b = exact_ab;
+    options.exact_b_to_a = exact_ba;
+    options.exact_tolerance = tolerance;
     nlohmann::json j = report::comparisonJson(result, aligned ? &*aligned : nullptr, options);
     if (!report_.empty()) {
       const report::ReportFiles files = report::writeCompareReport(
