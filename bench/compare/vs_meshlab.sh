@@ -129,11 +129,17 @@ n_ml, mn, mx, mean, rms = int(m.group(1)), *map(float, m.groups()[1:])
 d = re.search(r"Values w.r.t. BBox Diag \(([\d.e+]+)\)", ml)
 j = json.loads(hs)
 a = j["a_to_b"]
+# Once more, untimed, with the farthest point searched exactly: how far
+# both tools' sampled maxima fall short of it.
+out, _, rc = run(hs_cmd + ["--exact-max"], False)
+if rc != 0:
+    sys.exit(f"{hs_cmd[0]} --exact-max failed ({rc}):\n{out[-2000:]}")
+exact = json.loads(out)["exact_max"]["a_to_b"]
 med = statistics.median
 with open(results, "a") as f:
     print("\t".join(map(str, [label, sampling, n_ml, mean, rms, mx, a["samples"], a["mean"], a["rms"], a["max"],
                               float(d.group(1)) if d else 0.0, j["bbox_diagonal"],
-                              med(ml_wall), med(hs_wall), med(ml_cpu), med(hs_cpu)])), file=f)
+                              med(ml_wall), med(hs_wall), med(ml_cpu), med(hs_cpu), exact])), file=f)
 PY
 }
 
@@ -152,19 +158,20 @@ rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
 def rel(a, b):
     a, b = float(a), float(b)
     return 0.0 if a == b else 100.0 * abs(a - b) / max(abs(a), abs(b))
-print("| pair | sampling | samples (MeshLab / ours) | mean MeshLab / ours (mm) | RMS MeshLab / ours (mm) | max MeshLab / ours (mm) | largest difference | diagonal MeshLab / ours (mm) | wall MeshLab / ours (s) | speed-up (wall) | CPU MeshLab / ours (s) |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| pair | sampling | samples (MeshLab / ours) | mean MeshLab / ours (mm) | RMS MeshLab / ours (mm) | max MeshLab / ours (mm) | largest difference | farthest point, exact (mm) | diagonal MeshLab / ours (mm) | wall MeshLab / ours (s) | speed-up (wall) | CPU MeshLab / ours (s) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 worst = 0.0
 for r in rows:
-    label, sampling, n_ml, mean_ml, rms_ml, max_ml, n_hs, mean_hs, rms_hs, max_hs, diag_ml, diag_hs, t_ml, t_hs, c_ml, c_hs = r
+    label, sampling, n_ml, mean_ml, rms_ml, max_ml, n_hs, mean_hs, rms_hs, max_hs, diag_ml, diag_hs, t_ml, t_hs, c_ml, c_hs, exact = r
     diff = max(rel(mean_ml, mean_hs), rel(rms_ml, rms_hs), rel(max_ml, max_hs))
     if sampling == "vert":
         worst = max(worst, diff)
     f = lambda x: f"{float(x):.6f}"
     print(f"| {label} | {sampling} | {n_ml} / {n_hs} | {f(mean_ml)} / {f(mean_hs)} | {f(rms_ml)} / {f(rms_hs)} | "
-          f"{f(max_ml)} / {f(max_hs)} | {diff:.4f}% | {float(diag_ml):.3f} / {float(diag_hs):.3f} | "
+          f"{f(max_ml)} / {f(max_hs)} | {diff:.4f}% | {f(exact)} | {float(diag_ml):.3f} / {float(diag_hs):.3f} | "
           f"{float(t_ml):.2f} / {float(t_hs):.2f} | {float(t_ml) / float(t_hs):.1f}x | {float(c_ml):.2f} / {float(c_hs):.2f} |")
 print(f"\nlargest difference with vertex sampling: {worst:.4f}% (target: under 1%)")
 print(f"times: medians of {sys.argv[2]} runs of each whole command (start, reading both meshes, sampling, distances),")
-print("MeshLab and ours back to back; CPU = user + system of all threads")
+print("MeshLab and ours back to back; CPU = user + system of all threads; the exact farthest point")
+print("(headscan compare --exact-max, to 0.01 mm) is searched in a separate, untimed run")
 PY
