@@ -73,7 +73,10 @@ class ReconstructVerb : public Verb {
     command.add_option("--frames", frames_, "Use only the first N frames (default: all)");
     command.add_option("--fill-holes", fill_,
                        "Close holes up to this size (metres) where the frames measured surface; "
-                       "0: none (default 0.12)");
+                       "0: none (default 0.12, or what the session recorded)");
+    command.add_flag("--defaults", defaults_,
+                     "Start from the built-in parameters, not from those the session recorded "
+                     "at its last reconstruct (the options above apply on top either way)");
     command.add_option("--poses-out", poses_out_,
                        "Folder for the estimated poses, tracking and result record (default: "
                        "the session; beside the mesh as MESH-stem_reconstruct/ when the session "
@@ -85,10 +88,12 @@ class ReconstructVerb : public Verb {
     for (const std::string& w : session.warnings())
       console.warn(w);
     fusion::ReconstructionOptions o;
-    // Parameters recorded by an earlier run are the base; options override.
+    // Parameters recorded by an earlier run are the base (a session
+    // reconstructs the same way again); options override; --defaults skips them.
     const SessionManifest& m = session.manifest();
-    if (m.stages.is_object() && m.stages.contains("reconstruct") &&
-        m.stages["reconstruct"].contains("params")) {
+    const bool recorded = !defaults_ && m.stages.is_object() && m.stages.contains("reconstruct") &&
+                          m.stages["reconstruct"].contains("params");
+    if (recorded) {
       o.params = fusion::FusionParams::fromJson(m.stages["reconstruct"]["params"],
                                                 (session.directory() / "manifest.json").string());
       o.params.volume.origin_m.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -159,6 +164,7 @@ class ReconstructVerb : public Verb {
                                  {"icp", r.median_stage_ms.icp_ms},
                                  {"integrate", r.median_stage_ms.integrate_ms},
                                  {"raycast", r.median_stage_ms.raycast_ms}};
+    result["params_from"] = recorded ? "session" : "defaults";
     result["tracking_lost_frames"] = r.lost_frames;
     result["rejected_frames"] = r.rejected_frames;
     result["used_hardware_pose"] = r.used_hardware;
@@ -224,6 +230,10 @@ class ReconstructVerb : public Verb {
 
     console.result(result);
     if (!console.json()) {
+      if (recorded)
+        console.text(
+            "parameters: the session's, recorded at its last reconstruct "
+            "(--defaults for the built-in ones)");
       console.text("mesh: " + out_ + " (" + std::to_string(r.mesh.faces.size()) + " triangles)");
       if (r.fill.faces_added > 0)
         console.text("holes: " + std::to_string(r.fill.filled) + " of " +
@@ -286,6 +296,7 @@ class ReconstructVerb : public Verb {
   std::string out_;
   std::string weights_;
   std::string poses_out_;
+  bool defaults_ = false;
   bool no_prior_ = false;
   std::string blend_ = "absolute";
   bool no_imu_ = false;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.h"
@@ -68,6 +69,44 @@ TEST(CliReconstruct, SimulatedSessionPrintsEachDirectionOfTheAccuracy) {
   ASSERT_EQ(w.size(), 3u);
   EXPECT_LT(std::hypot(w[0].get<double>(), w[1].get<double>()), 0.3);
   EXPECT_GT(w[2].get<double>(), 0.7);
+}
+
+TEST(CliReconstruct, RecordedParametersAreTheBaseUnlessDefaultsIsGiven) {
+  const fs::path dir = test::scratchDir("cli_reconstruct_recorded");
+  const fs::path session = dir / "session";
+  ASSERT_EQ(
+      test::runCli("simulate --scene table --frames 6 --seed 4 --out '" + session.string() + "' -q")
+          .exit_code,
+      0);
+  auto reconstruct = [&](const std::string& options) {
+    const test::CommandResult r = test::runCli("reconstruct '" + session.string() + "' --out '" +
+                                               (dir / "bust.ply").string() + "' " + options);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r;
+  };
+  auto recordedFill = [&] {
+    std::ifstream f(session / "manifest.json");
+    return nlohmann::json::parse(f)
+        .at("stages")
+        .at("reconstruct")
+        .at("params")
+        .at("fill")
+        .at("max_hole_m")
+        .get<double>();
+  };
+  // A first run with the fill off records it ...
+  EXPECT_EQ(nlohmann::json::parse(reconstruct("--fill-holes 0 --json -q").out)["params_from"],
+            "defaults");
+  EXPECT_EQ(recordedFill(), 0.0);
+  // ... and the next run starts from it, and says so.
+  const test::CommandResult again = reconstruct("--json -q");
+  EXPECT_EQ(nlohmann::json::parse(again.out)["params_from"], "session");
+  EXPECT_EQ(recordedFill(), 0.0);
+  EXPECT_NE(reconstruct("").out.find("parameters: the session's"), std::string::npos);
+  // --defaults starts from the built-in parameters again.
+  EXPECT_EQ(nlohmann::json::parse(reconstruct("--defaults --json -q").out)["params_from"],
+            "defaults");
+  EXPECT_DOUBLE_EQ(recordedFill(), 0.12);
 }
 
 TEST(CliReconstruct, BadPoseWeightsAreNamed) {
