@@ -339,8 +339,10 @@ void diagnose(const Session& s, const Options& opt) {
       mx = std::max(mx, w.dist);
     }
     const double n = static_cast<double>(all.size());
-    const compare::DirectedHausdorff to_truth = compare::directedHausdorff(near, seen, 1e-5);
-    const compare::DirectedHausdorff to_recon = compare::directedHausdorff(seen, near, 1e-5);
+    const compare::DirectedHausdorff to_truth =
+        compare::directedHausdorff(near, seen, seen_index, 1e-5);
+    const compare::DirectedHausdorff to_recon =
+        compare::directedHausdorff(seen, near, near_index, 1e-5);
     {
       Worst w;
       w.recon_side = true;

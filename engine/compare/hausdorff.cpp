@@ -128,10 +128,16 @@ class Search {
 
 DirectedHausdorff directedHausdorff(const TriangleMesh& a, const TriangleMesh& b, double tolerance,
                                     const Progress& progress) {
+  const TriangleIndex index(b, "B");  // validates B
+  return directedHausdorff(a, b, index, tolerance, progress);
+}
+
+DirectedHausdorff directedHausdorff(const TriangleMesh& a, const TriangleMesh& b,
+                                    const TriangleIndex& index, double tolerance,
+                                    const Progress& progress) {
   if (!(std::isfinite(tolerance) && tolerance > 0))
     throw InputError(std::string("A"), "the Hausdorff tolerance must be positive and finite");
   validateMesh(a, "A");
-  const TriangleIndex index(b, "B");  // validates B
   Search search(b, index, tolerance);
 
   // Every vertex a face uses.

@@ -52,4 +52,10 @@ struct DirectedHausdorff {
 DirectedHausdorff directedHausdorff(const TriangleMesh& a, const TriangleMesh& b, double tolerance,
                                     const Progress& progress = Progress());
 
+/// The same with `b`'s index already built (a caller that also samples
+/// against it builds it once). @pre `b_index` was built from `b`.
+DirectedHausdorff directedHausdorff(const TriangleMesh& a, const TriangleMesh& b,
+                                    const TriangleIndex& b_index, double tolerance,
+                                    const Progress& progress = Progress());
+
 }  // namespace headscan::compare

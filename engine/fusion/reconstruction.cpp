@@ -459,15 +459,19 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
     throw InputError(std::string("groundtruth/visible.ply"), "nothing of it lies in the volume");
   // Mean and RMS over area-uniform samples, each direction weighted by its
   // samples; the largest distances searched exactly (hausdorff.h): the
-  // largest of the samples fell short of them by up to 0.8 mm.
-  compare::DistanceParams dp;
-  dp.per_vertex = false;
-  dp.sampling.method = compare::Sampling::Face;
-  dp.sampling.samples = 200000;
-  const compare::ComparisonResult c = compare::compareMeshes(near, seen, dp);
+  // largest of the samples fell short of them by up to 0.8 mm. One index a
+  // side serves both.
+  const compare::TriangleIndex near_index(near, "reconstruction");
+  const compare::TriangleIndex seen_index(seen, "groundtruth/visible.ply");
+  compare::SamplingParams sp;
+  sp.method = compare::Sampling::Face;
+  sp.samples = 200000;
+  const double all = std::numeric_limits<double>::infinity();
+  const compare::DistanceStats ab =
+      compare::sampleDistances(compare::sampleSurface(near, sp).points, seen_index, all, 1).stats;
+  const compare::DistanceStats ba =
+      compare::sampleDistances(compare::sampleSurface(seen, sp).points, near_index, all, 1).stats;
   SurfaceAccuracy acc;
-  const auto& ab = c.a_to_b.stats;
-  const auto& ba = c.b_to_a.stats;
   acc.samples = ab.samples + ba.samples;
   if (acc.samples == 0) return acc;
   acc.mean_m = (ab.mean * ab.samples + ba.mean * ba.samples) / acc.samples;
@@ -475,9 +479,10 @@ SurfaceAccuracy surfaceAccuracy(const TriangleMesh& reconstruction, const Triang
       std::sqrt((ab.rms * ab.rms * ab.samples + ba.rms * ba.rms * ba.samples) / acc.samples);
   acc.mean_reconstruction_to_truth_m = ab.mean;
   acc.mean_truth_to_reconstruction_m = ba.mean;
-  const compare::DirectedHausdorff to_truth = compare::directedHausdorff(near, seen, kMaxTolerance);
+  const compare::DirectedHausdorff to_truth =
+      compare::directedHausdorff(near, seen, seen_index, kMaxTolerance);
   const compare::DirectedHausdorff to_reconstruction =
-      compare::directedHausdorff(seen, near, kMaxTolerance);
+      compare::directedHausdorff(seen, near, near_index, kMaxTolerance);
   acc.max_reconstruction_to_truth_m = to_truth.distance;
   acc.max_truth_to_reconstruction_m = to_reconstruction.distance;
   const bool worst_ab = to_truth.distance >= to_reconstruction.distance;

@@ -31,11 +31,6 @@
 
 namespace headscan::studio {
 
-double exactHausdorff(const HausdorffState& s) {
-  if (!s.exact_a_to_b) return -1;
-  return std::max(s.exact_a_to_b->distance, s.exact_b_to_a ? s.exact_b_to_a->distance : 0.0);
-}
-
 HausdorffResultPage::HausdorffResultPage(HausdorffWizard* wizard)
     : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Distances"));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <QLocale>
+#include <algorithm>
 
 #include "widgets/document.h"
 #include "widgets/log_widget.h"
@@ -26,6 +27,11 @@ Eigen::MatrixBase<HeadscanVec3dDifference>::cross<HeadscanVec3dDifference>(
     const Eigen::MatrixBase<HeadscanVec3dDifference>&) const;
 
 namespace headscan::studio {
+
+double exactHausdorff(const HausdorffState& s) {
+  if (!s.exact_a_to_b) return -1;
+  return std::max(s.exact_a_to_b->distance, s.exact_b_to_a ? s.exact_b_to_a->distance : 0.0);
+}
 
 HausdorffWizard::HausdorffWizard(const StudioContext& context, QWidget* parent)
     : QWizard(parent), context_(context) {
@@ -53,7 +59,8 @@ void HausdorffWizard::accept() {
     const auto& r = *s.result;
     figures->reference = s.b_name;
     figures->hausdorff_mm = r.hausdorff * k;
-    figures->hausdorff_every_point_mm = exactHausdorff(s) >= 0 ? exactHausdorff(s) * k : -1;
+    const double exact = exactHausdorff(s);
+    figures->hausdorff_every_point_mm = exact >= 0 ? exact * k : -1;
     figures->a_to_b_min_mm = r.a_to_b.stats.min * k;
     figures->a_to_b_max_mm = r.a_to_b.stats.max * k;
     figures->a_to_b_mean_mm = r.a_to_b.stats.mean * k;
