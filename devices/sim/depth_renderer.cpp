@@ -292,12 +292,32 @@ void DepthRenderer::render(const Pose& T, std::uint64_t seed, std::uint64_t fram
   });
 }
 
+namespace {
+
+// The face of part `part` that pixel k measured cleanly, or -1.
+int cleanlyMeasuredFace(const RenderBuffers& b, std::size_t k, int part) {
+  if (b.part[k] != part || b.face[k] < 0 || b.mixed[k] || !(b.depth_m[k] > 0)) return -1;
+  return b.face[k];
+}
+
+std::size_t pixelCount(const RenderBuffers& b) {
+  return std::min({b.part.size(), b.face.size(), b.mixed.size(), b.depth_m.size()});
+}
+
+}  // namespace
+
 void markCleanlySeenFaces(const RenderBuffers& b, int part, std::vector<std::uint8_t>& seen) {
-  const std::size_t n = std::min({b.part.size(), b.face.size(), b.mixed.size()});
-  for (std::size_t k = 0; k < n; ++k) {
-    if (b.part[k] != part || b.face[k] < 0 || b.mixed[k] || !(b.depth_m[k] > 0)) continue;
-    const auto f = static_cast<std::size_t>(b.face[k]);
-    if (f < seen.size()) seen[f] = 1;
+  for (std::size_t k = 0, n = pixelCount(b); k < n; ++k) {
+    const int f = cleanlyMeasuredFace(b, k, part);
+    if (f >= 0 && static_cast<std::size_t>(f) < seen.size()) seen[static_cast<std::size_t>(f)] = 1;
+  }
+}
+
+void countCleanlySeenFaces(const RenderBuffers& b, int part, std::vector<int>& pixels) {
+  for (std::size_t k = 0, n = pixelCount(b); k < n; ++k) {
+    const int f = cleanlyMeasuredFace(b, k, part);
+    if (f >= 0 && static_cast<std::size_t>(f) < pixels.size())
+      ++pixels[static_cast<std::size_t>(f)];
   }
 }
 

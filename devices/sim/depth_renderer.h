@@ -39,6 +39,12 @@ struct RenderBuffers {
 /// face of the part (faces beyond its size are ignored).
 void markCleanlySeenFaces(const RenderBuffers& buffers, int part, std::vector<std::uint8_t>& seen);
 
+/// The same rule, counted: adds to pixels[f] the number of pixels of
+/// `buffers` that measured face f of part `part` cleanly (faces beyond the
+/// vector's size are ignored). How often a face was measured tells a face
+/// one grazing pixel met from one that many frames saw.
+void countCleanlySeenFaces(const RenderBuffers& buffers, int part, std::vector<int>& pixels);
+
 class DepthRenderer {
  public:
   /// Copies the scene's meshes into an Embree scene and builds its BVH.

@@ -155,6 +155,27 @@ std::optional<DepthFrame> SimulatedKinect::next() {
   return f;
 }
 
+TriangleMesh keptFaces(const TriangleMesh& subject, const std::vector<std::uint8_t>& keep) {
+  TriangleMesh out;
+  std::vector<int> remap(subject.vertices.size(), -1);
+  for (std::size_t f = 0; f < subject.faces.size() && f < keep.size(); ++f) {
+    if (!keep[f]) continue;
+    Vec3i face;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = static_cast<std::size_t>(subject.faces[f][k]);
+      int& r = remap[v];
+      if (r < 0) {
+        r = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(subject.vertices[v]);
+        if (subject.hasNormals()) out.normals.push_back(subject.normals[v]);
+      }
+      face[k] = r;
+    }
+    out.faces.push_back(face);
+  }
+  return out;
+}
+
 SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::filesystem::path& dir,
                                         const Progress& progress) {
   SessionWriter writer(dir, sim.manifest());
@@ -221,23 +242,7 @@ SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::fi
           "frame, metres";
       writeMesh(gt / "person.ply", part.mesh, wo);
     }
-  TriangleMesh visible;
-  std::vector<int> remap(subject.vertices.size(), -1);
-  for (std::size_t f = 0; f < subject.faces.size(); ++f) {
-    if (!seen[f]) continue;
-    Vec3i face;
-    for (int k = 0; k < 3; ++k) {
-      int& r = remap[static_cast<std::size_t>(subject.faces[f][k])];
-      if (r < 0) {
-        r = static_cast<int>(visible.vertices.size());
-        visible.vertices.push_back(subject.vertices[static_cast<std::size_t>(subject.faces[f][k])]);
-        if (subject.hasNormals())
-          visible.normals.push_back(subject.normals[static_cast<std::size_t>(subject.faces[f][k])]);
-      }
-      face[k] = r;
-    }
-    visible.faces.push_back(face);
-  }
+  const TriangleMesh visible = keptFaces(subject, seen);
   wo.comment =
       "headscan simulator: subject faces measured cleanly (a return, not a flying-pixel mix) in at "
       "least one frame, world frame, metres";

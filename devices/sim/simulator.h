@@ -145,6 +145,10 @@ struct SimulationSummary {
 SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::filesystem::path& dir,
                                         const Progress& progress = Progress());
 
+/// The faces f of `subject` with keep[f] != 0, with their vertices (and
+/// normals) renumbered: how visible.ply is made from the faces seen.
+TriangleMesh keptFaces(const TriangleMesh& subject, const std::vector<std::uint8_t>& keep);
+
 /// The subject for `options`: the procedural bust, or the mesh file made
 /// upright and scaled. Returns the mesh, its head height (for aiming) and a
 /// description of where it came from. @throws InputError for a bad file.

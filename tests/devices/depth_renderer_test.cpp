@@ -412,5 +412,36 @@ TEST(SeenRule, AFaceHitOnlyByFlyingPixelsIsNotSeen) {
   EXPECT_TRUE(seen[2] || seen[3]);
 }
 
+// The counted rule agrees with the marked one and counts pixels: a face seen
+// head-on across many pixels counts them, one beyond the grazing angle none.
+TEST(SeenRule, CountsAreThePixelsThatMarkAFaceSeen) {
+  const CameraIntrinsics K = CameraIntrinsics::kinectV2();
+  KinectNoiseParams n = KinectNoiseParams::kinect2();
+  n.lateral = false;
+  for (double deg : {0.0, 80.0}) {
+    const TriangleMesh plane = tiltedPlane(1.5, deg * kPi / 180, 0.05);
+    const DepthRenderer r(sceneOf({plane}), K, n);
+    RenderBuffers b;
+    r.render(Pose::Identity(), 4, 0, b);
+    std::vector<std::uint8_t> seen(plane.faces.size(), 0);
+    markCleanlySeenFaces(b, 0, seen);
+    std::vector<int> pixels(plane.faces.size(), 0);
+    countCleanlySeenFaces(b, 0, pixels);
+    countCleanlySeenFaces(b, 1, pixels);  // another part's pixels count for none
+    int total = 0;
+    for (std::size_t f = 0; f < pixels.size(); ++f) {
+      EXPECT_EQ(pixels[f] > 0, seen[f] != 0) << deg << " deg, face " << f;
+      total += pixels[f];
+    }
+    // 10 cm at 1.5 m is about 24 pixels across; the two faces share them.
+    if (deg == 0.0) {
+      EXPECT_GT(total, 400);
+      EXPECT_LT(total, 900);
+    } else {
+      EXPECT_EQ(total, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace headscan::sim

@@ -257,5 +257,26 @@ TEST(Simulator, ZUpFilesStandUpright) {
   EXPECT_NEAR(lying.bounds().size().y(), 0.25 * 0.5 / 0.35, 1e-6);  // its height lies along y
 }
 
+// visible.ply's faces are the subject's own, with only the vertices they use.
+TEST(Simulator, KeptFacesAreTheSubjectsFacesRenumbered) {
+  TriangleMesh m = makeBox({0, 0, 0}, {1, 1, 1});
+  m.computeVertexNormals();
+  std::vector<std::uint8_t> keep(m.faces.size(), 0);
+  keep[3] = keep[7] = 1;
+  const TriangleMesh k = keptFaces(m, keep);
+  ASSERT_EQ(k.faces.size(), 2u);
+  EXPECT_LE(k.vertices.size(), 6u);
+  ASSERT_TRUE(k.hasNormals());
+  const std::size_t kept[2] = {3, 7};
+  for (int f = 0; f < 2; ++f)
+    for (int c = 0; c < 3; ++c) {
+      const auto src = static_cast<std::size_t>(m.faces[kept[f]][c]);
+      const auto dst = static_cast<std::size_t>(k.faces[static_cast<std::size_t>(f)][c]);
+      EXPECT_EQ(k.vertices[dst], m.vertices[src]);
+      EXPECT_EQ(k.normals[dst], m.normals[src]);
+    }
+  EXPECT_TRUE(keptFaces(m, std::vector<std::uint8_t>(m.faces.size(), 0)).empty());
+}
+
 }  // namespace
 }  // namespace headscan::sim
