@@ -82,6 +82,21 @@ FaceCounts countMeasurements(const sim::ScanSimulation& run) {
   return c;
 }
 
+// A command-line number, at least `least`, or an error naming the option.
+double number(const std::string& option, const std::string& text, double least) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v) || v < least)
+    throw InputError(option, "'" + text + "' is not a number of at least " +
+                                 std::to_string(static_cast<int>(least)));
+  return v;
+}
+
 template <class Keep>
 std::vector<std::uint8_t> facesWhere(std::size_t n, Keep keep) {
   std::vector<std::uint8_t> k(n, 0);
@@ -108,21 +123,23 @@ int main(int argc, char** argv) try {
       so.subject_file = value();
       so.subject_height_m = 0.23;
     } else if (a == "--subject-up") {
-      so.subject_z_up = value() == "z";
+      const std::string up = value();
+      if (up != "y" && up != "z") throw InputError(a, "is y or z, not '" + up + "'");
+      so.subject_z_up = up == "z";
     } else if (a == "--hair") {
       so.hair.enabled = true;
     } else if (a == "--head-only") {
       so.bust_shoulders = false;
     } else if (a == "--frames") {
-      so.frames = std::stoi(value());
+      so.frames = static_cast<int>(number(a, value(), 1));
     } else if (a == "--seed") {
-      so.seed = std::stoull(value());
+      so.seed = static_cast<std::uint64_t>(number(a, value(), 0));
     } else if (a == "--session") {
       session = value();
     } else if (a == "--mesh") {
       mesh = value();
     } else if (a == "--worst-mm") {
-      worst_mm = std::stod(value());
+      worst_mm = number(a, value(), 0);
     } else {
       throw InputError(a, "unknown option (see the comment at the top of seen_count.cpp)");
     }
