@@ -13,9 +13,11 @@
 // The faces measured at least once must be visible.ply's faces, or the
 // options were not the session's and the tool stops.
 //
-// MESH is a reconstruction of the session; its poses (estimated/poses.txt)
-// and its volume (reconstruct.json's params, beside estimated/) must be in
-// DIR, as `reconstruct --poses-out` writes them. The metric
+// MESH is a reconstruction of the session: its poses (estimated/poses.txt)
+// and its parameters (the volume as placed) are read from DIR, as
+// `reconstruct` leaves them there (the stage record in manifest.json), or
+// from DIR/reconstruct.json when DIR is a copy whose estimated/ is a
+// `reconstruct --poses-out` folder's. The metric
 // (fusion::surfaceAccuracy) is then printed for visible.ply and for the
 // subsets "measured in >= k frames", "by >= k pixels" and "at an incidence
 // under a degrees"; and every seen face above the support with a corner
@@ -58,6 +60,14 @@ FaceCounts countMeasurements(const sim::ScanSimulation& run) {
   const std::size_t n = subject.faces.size();
   FaceCounts c{std::vector<int>(n, 0), std::vector<int>(n, 0), std::vector<float>(n, 90.f)};
   std::vector<int> frame(n, 0);
+  std::vector<Eigen::Vector3d> centre(n), normal(n);
+  for (std::size_t f = 0; f < n; ++f) {
+    const Eigen::Vector3d p0 = subject.vertices[subject.faces[f][0]].cast<double>();
+    const Eigen::Vector3d p1 = subject.vertices[subject.faces[f][1]].cast<double>();
+    const Eigen::Vector3d p2 = subject.vertices[subject.faces[f][2]].cast<double>();
+    centre[f] = (p0 + p1 + p2) / 3;
+    normal[f] = (p1 - p0).cross(p2 - p0).normalized();
+  }
   sim::RenderBuffers b;
   for (int i = 0; i < run.frameCount(); ++i) {
     run.renderFrame(i, b);
@@ -68,12 +78,8 @@ FaceCounts countMeasurements(const sim::ScanSimulation& run) {
       if (frame[f] == 0) continue;
       c.pixels[f] += frame[f];
       ++c.frames[f];
-      const Eigen::Vector3d p0 = subject.vertices[subject.faces[f][0]].cast<double>();
-      const Eigen::Vector3d p1 = subject.vertices[subject.faces[f][1]].cast<double>();
-      const Eigen::Vector3d p2 = subject.vertices[subject.faces[f][2]].cast<double>();
-      const Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0).normalized();
-      const Eigen::Vector3d ray = ((p0 + p1 + p2) / 3 - eye).normalized();
-      const double deg = std::acos(std::min(1.0, std::abs(normal.dot(ray)))) * 180 / M_PI;
+      const Eigen::Vector3d ray = (centre[f] - eye).normalized();
+      const double deg = std::acos(std::min(1.0, std::abs(normal[f].dot(ray)))) * 180 / M_PI;
       c.best_incidence_deg[f] = std::min(c.best_incidence_deg[f], static_cast<float>(deg));
     }
     if ((i + 1) % 50 == 0 || i + 1 == run.frameCount())
@@ -95,6 +101,36 @@ double number(const std::string& option, const std::string& text, double least) 
     throw InputError(option, "'" + text + "' is not a number of at least " +
                                  std::to_string(static_cast<int>(least)));
   return v;
+}
+
+// The parameters of the reconstruction whose poses the session holds, its
+// volume as placed: the record `reconstruct --poses-out DIR` writes beside
+// estimated/ (DIR/reconstruct.json), else the stage record a reconstruct
+// into the session leaves in manifest.json.
+fusion::FusionParams reconstructParams(const Session& s) {
+  const fs::path file = s.directory() / "reconstruct.json";
+  nlohmann::json params;
+  std::string source;
+  if (fs::exists(file)) {
+    std::ifstream in(file);
+    const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
+    if (record.is_discarded() || !record.is_object() || !record.contains("params"))
+      throw InputError(file, "not a reconstruct record (no \"params\")");
+    params = record["params"];
+    source = file.string();
+  } else {
+    const nlohmann::json& stages = s.manifest().stages;
+    if (!stages.is_object() || !stages.contains("reconstruct") ||
+        !stages["reconstruct"].contains("params"))
+      throw InputError(s.directory() / "manifest.json",
+                       "no reconstruct stage record, and no reconstruct.json beside it");
+    params = stages["reconstruct"]["params"];
+    source = (s.directory() / "manifest.json").string();
+  }
+  fusion::FusionParams p = fusion::FusionParams::fromJson(params, source);
+  if (!p.volume.origin_m.allFinite())
+    throw InputError(source, "the recorded volume has no origin (it was never placed)");
+  return p;
 }
 
 template <class Keep>
@@ -163,14 +199,10 @@ int main(int argc, char** argv) try {
     throw InputError(session.string(),
                      "the options given do not remake this session's visible.ply");
 
-  nlohmann::json record;
-  const fs::path record_file = session / "reconstruct.json";
-  std::ifstream in(record_file);
-  if (!in) throw InputError(record_file.string(), "missing (reconstruct --poses-out writes it)");
-  in >> record;
-  const fusion::FusionParams params =
-      fusion::FusionParams::fromJson(record.at("params"), record_file.string());
+  const fusion::FusionParams params = reconstructParams(s);
   const AxisBox region = fusion::volumeBox(params.volume);
+  if (s.estimatedPoses().empty())
+    throw InputError(session / "estimated" / "poses.txt", "no estimated poses (run reconstruct)");
   const Pose T_truth_rec = fusion::trajectoryAlignment(s.estimatedPoses(), s);
   const double support_z = fusion::groundTruthSupportZ(s);
   const TriangleMesh rec = readMesh(mesh);

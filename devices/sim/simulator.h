@@ -145,8 +145,9 @@ struct SimulationSummary {
 SimulationSummary writeSimulatedSession(const ScanSimulation& sim, const std::filesystem::path& dir,
                                         const Progress& progress = Progress());
 
-/// The faces f of `subject` with keep[f] != 0, with their vertices (and
-/// normals) renumbered: how visible.ply is made from the faces seen.
+/// The faces f of `subject` with keep[f] != 0 (faces beyond keep's size are
+/// left out), with their vertices (and normals) renumbered: how visible.ply
+/// is made from the faces seen.
 TriangleMesh keptFaces(const TriangleMesh& subject, const std::vector<std::uint8_t>& keep);
 
 /// The subject for `options`: the procedural bust, or the mesh file made

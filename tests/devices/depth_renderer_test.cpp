@@ -420,14 +420,17 @@ TEST(SeenRule, CountsAreThePixelsThatMarkAFaceSeen) {
   n.lateral = false;
   for (double deg : {0.0, 80.0}) {
     const TriangleMesh plane = tiltedPlane(1.5, deg * kPi / 180, 0.05);
-    const DepthRenderer r(sceneOf({plane}), K, n);
+    // A wall behind it, part 1, fills the rest of the image.
+    const DepthRenderer r(sceneOf({plane, tiltedPlane(3.0, 0.0, 5.0)}), K, n);
     RenderBuffers b;
     r.render(Pose::Identity(), 4, 0, b);
     std::vector<std::uint8_t> seen(plane.faces.size(), 0);
     markCleanlySeenFaces(b, 0, seen);
     std::vector<int> pixels(plane.faces.size(), 0);
     countCleanlySeenFaces(b, 0, pixels);
-    countCleanlySeenFaces(b, 1, pixels);  // another part's pixels count for none
+    std::vector<int> wall(2, 0);
+    countCleanlySeenFaces(b, 1, wall);
+    EXPECT_GT(wall[0] + wall[1], 100000) << "the wall's pixels count for the wall";
     int total = 0;
     for (std::size_t f = 0; f < pixels.size(); ++f) {
       EXPECT_EQ(pixels[f] > 0, seen[f] != 0) << deg << " deg, face " << f;
